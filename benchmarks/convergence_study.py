@@ -24,8 +24,12 @@ Long runs (issue 7, item 9; tables in docs/study.md, "Convergence"):
   runs that bracket the critical speed, repeated at the step 1.25e-4 s (20 s) and over 40 s
   (step 5e-4 s): does any verdict change?
 
+* `points V,AX,AY ...`: single points of the study's grid (speed km/h, A_x, A_y in m), each
+  at both steps: verdict, limiting criterion and utilisation, largest change of any
+  utilisation (for a point whose verdict is close, such as the study's one inadmissible point).
+
 Run: python benchmarks/convergence_study.py [short] [study] [stability STABILITY_JSON]
-     [--fmu dist/FlatWagon.fmu] [--workers 2]      (no section named: short only)
+     [points V,AX,AY ...] [--fmu dist/FlatWagon.fmu] [--workers 2]      (no section named: short only)
 """
 from __future__ import annotations
 
@@ -236,6 +240,37 @@ def stability(path, workers):
     print(f"\nverdicts changed: {changed} of {len(jobs)}\n")
 
 
+def points(specs, fmu, workers):
+    """The `points` section: single points of the study's grid (speed km/h, A_x m, A_y m; its
+    curve and track) at both steps: the verdict, the limiting criterion with its utilisation,
+    and the largest change of any criterion's utilisation."""
+    from flatwagon_harness.study import study_sweep
+    from flatwagon_harness.sweep import make_client, run_sweep
+    t0 = time.perf_counter()
+    client, cluster = make_client(workers=workers)
+    try:
+        rows = [run_sweep(study_sweep(axes={"speed_kmh": [v], "cargo.shift_x": [ax], "cargo.shift_y": [ay],
+                                            "solver.step": list(STEPS)}), fmu, client=client, progress=False)
+                for v, ax, ay in specs]
+    finally:
+        client.close()
+        cluster.close()
+    print(f"## Points of the study's grid, step {STEPS[0]:g} s against {STEPS[1]:g} s "
+          f"({2 * len(specs)} runs, {time.perf_counter() - t0:.0f} s wall time, {workers} workers)\n")
+    print(f"| point | verdict, limiting (utilisation) at {STEPS[0]:g} s | at {STEPS[1]:g} s | "
+          "largest change of a utilisation (criterion) |")
+    print("|---|---|---|---|")
+    for (v, ax, ay), pair in zip(specs, rows):
+        coarse, fine = sorted(pair, key=lambda r: -r["solver.step"])
+        cell = lambda r: f"{r['assess.verdict']}, {r['assess.limiting']} ({r['assess.utilisation']:.3f})"  # noqa: E731
+        utils = [k for k in coarse if k.startswith("crit.") and k.endswith(".util")
+                 and coarse[k] is not None and fine.get(k) is not None]
+        worst = max(utils, key=lambda k: abs(coarse[k] - fine[k]))
+        print(f"| {v:g} km/h, A_x = {ax:g} m, A_y = {ay:g} m | {cell(coarse)} | {cell(fine)} | "
+              f"{abs(coarse[worst] - fine[worst]):.3f} ({worst[5:-5]}) |")
+    print()
+
+
 def main(argv):
     fmu = take_option(argv, "--fmu", "dist/FlatWagon.fmu", str)
     workers = take_option(argv, "--workers", 2, int)
@@ -245,6 +280,16 @@ def main(argv):
         study(fmu, workers)
     if "stability" in argv:
         stability(argv[argv.index("stability") + 1], workers)
+    if "points" in argv:
+        specs = []
+        for arg in argv[argv.index("points") + 1:]:
+            try:
+                specs.append(tuple(float(x) for x in arg.split(",")))
+            except ValueError:
+                break
+        if not specs or any(len(spec) != 3 for spec in specs):
+            raise SystemExit("points: give one or more SPEED_KMH,A_X,A_Y (km/h, m, m), e.g. points 50,1.5,0.2")
+        points(specs, fmu, workers)
 
 
 if __name__ == "__main__":

@@ -64,12 +64,18 @@ def test_wheelsets_run_out_to_the_rigid_bogie_rolling_line():
 
 def test_outer_wheel_of_the_leading_wheelset_guides(shifted_params):
     """Sharp left curve, no cant: the leading wheelset's right (outer) wheel presses its flange,
-    the rail pushes it to the left, and Y/Q of that wheel is the largest."""
+    the rail pushes it to the left, and in each bogie Y/Q of its leading wheelset's outer wheel
+    is the largest; safety.max_YQ is the larger of the two (here the rear bogie's, which the
+    forward shift A_x unloads)."""
     sim = Simulator(shifted_params, curve(400.0))
     out = sim.outputs()
     assert out["wheel.Y[1].right"] > 0
     assert out["wheelset.y[1]"] < -shifted_params["wheel.flange_clearance"]
-    assert out["safety.max_YQ"] == pytest.approx(out["wheel.Y[1].right"] / out["wheel.Q[1].right"], rel=1e-9)
+    yq = {(w, s): out[f"wheel.Y[{w}].{s}"] / out[f"wheel.Q[{w}].{s}"] for w in range(1, 5) for s in ("left", "right")}
+    for lead, trail in ((1, 2), (3, 4)):
+        bogie = {k: v for k, v in yq.items() if k[0] in (lead, trail)}
+        assert max(bogie, key=bogie.get) == (lead, "right")
+    assert out["safety.max_YQ"] == pytest.approx(max(yq[1, "right"], yq[3, "right"]), rel=1e-9)
 
 
 def test_a_run_started_in_steady_curving_stays_there(shifted_params):

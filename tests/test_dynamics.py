@@ -56,23 +56,25 @@ def rel_error(x, ref):
 
 
 def test_convergence_under_step_refinement():
-    """Errors against a run at 1/16 of the default step fall as the step is halved (first order
-    from the default down: every stick–slip transition of a friction element is a kink of its
-    force within a step), and the default step (5e-4 s) is within 3 % of the reference on the
-    body and wheelset motions (docs/solver.md)."""
+    """Errors against a run at 1/16 of the default step fall as the step is halved, faster than
+    first order (every stick–slip transition of a friction element and the side bearer's
+    closing are kinks of a force within a step; the centre plate's lift-off is smooth), and the
+    default step (5e-4 s) is within 3.5 % of the reference on the body and wheelset motions
+    (docs/solver.md)."""
     ref = curve_entry_run(3.125e-5, reuse=1)
     runs = {h: curve_entry_run(h) for h in (1e-3, 5e-4, 2.5e-4)}
     errors = [rel_error(runs[h], ref) for h in runs]
     assert errors[0] > errors[1] > errors[2]
-    assert errors[1] / errors[2] > 1.5
-    # 3 %, not 2 %: in this entry the rear of the body also tips off its centre plate onto a
-    # side bearer (k_sb b_sb² = 29 MN·m/rad closing), one more kink per contact; measured body.y
-    # 2.6 %, body.roll 2.4 %, wheelset.y 0.2 %, bogie.yaw 0.4 %, each halving with the step
-    assert errors[1] < 3e-2
-    # reusing the iteration matrix (a W-method keeps its order) costs less than the step does
-    # (0.56 of it: the rear of the body tips onto a side bearer in this curve entry, where the
-    # matrix carries the seated centre plate's stiffness whatever the reuse; 0.5 before that)
-    assert rel_error(runs[5e-4], curve_entry_run(5e-4, reuse=1)) < 0.6 * errors[1]
+    # measured 2.56 and 2.96 per halving (body.roll: 7.7, 3.0, 1.0 %)
+    assert errors[1] / errors[2] > 2.0
+    # 3.5 %: in this entry the body rolls across its plates' lift-off and the rear of the body
+    # comes down on a side bearer (k_sb b_sb² = 29 MN·m/rad closing); measured body.roll 3.0 %,
+    # body.y 1.9 %, wheelset.y 0.20 %, bogie.yaw 0.37 %
+    assert errors[1] < 3.5e-2
+    # reusing the iteration matrix (a W-method keeps its order) costs far less than the step
+    # does: measured 1.1e-5 (with the bilinear plate law, whose kink the matrix did not know,
+    # it was 0.56 of the step's error)
+    assert rel_error(runs[5e-4], curve_entry_run(5e-4, reuse=1)) < 0.01 * errors[1]
 
 
 def test_derailing_run_stops_with_a_clear_error_and_keeps_its_results():

@@ -307,9 +307,12 @@ def test_static_equilibrium_on_in_limit_vertical_and_lateral_irregularities(md, 
 
 def test_start_at_the_declared_ends_of_the_irregularity_inputs(md, unzipdir, vr):
     """Irregularities at the modelDescription's min/max: every one has a static equilibrium
-    (exitInitializationMode OK). On the uniform offsets the wagon then runs; on the twist
-    corner (opposite ±max cross-levels under the two bogies, test_static.py) a wheel is off
-    the rail at rest and the first doStep says so (fmi2Error, derailment)."""
+    (exitInitializationMode OK). On the uniform offsets the wagon then runs, and on the twist
+    corner (opposite ±max cross-levels under the two bogies, test_static.py) too: the body
+    twists on its lifting centre plates and the unloaded wheels keep 1.8–3.2 kN (native
+    model). On the corner η_v = (+max, −max), η_h = (−max, +max) (left, right) of every
+    wheelset the gauge is 2 × max narrower, a flange is past its rail at rest and the first
+    doStep says so (fmi2Error, derailment)."""
     var = {v.name: v for v in md.modelVariables}
     ends = {(float(var[n].min), float(var[n].max)) for n in ETA_V + ETA_H}
     assert len(ends) == 1
@@ -321,9 +324,12 @@ def test_start_at_the_declared_ends_of_the_irregularity_inputs(md, unzipdir, vr)
         fmu = make(md, unzipdir, vr, inputs={**dict(zip(ETA_V, high * eta_v)), **dict(zip(ETA_H, high * eta_h))})
         still_runs(fmu, vr, 0.0)
         close(fmu)
+    fmu = make(md, unzipdir, vr, inputs={**dict(zip(ETA_V, high * twist)), **dict(zip(ETA_H, high * side))})
+    still_runs(fmu, vr, 0.0)
+    close(fmu)
     log = Log()
-    fmu = make(md, unzipdir, vr, log=log, inputs={**dict(zip(ETA_V, high * twist)), **dict(zip(ETA_H, high * side))})
-    refused(lambda: fmu.doStep(0.0, H), log, "derailment at t = 0.0005 s", "lifted off the rail")
+    fmu = make(md, unzipdir, vr, log=log, inputs={**dict(zip(ETA_V, high * side)), **dict(zip(ETA_H, -high * side))})
+    refused(lambda: fmu.doStep(0.0, H), log, "derailment at t = 0.0005 s", "climbed beyond the flange height")
     close(fmu)
 
 # -- 8. memory per instance ---------------------------------------------------------------

@@ -86,18 +86,34 @@ def test_perfect_straight_track_run_stays_at_rest(shifted_params):
     assert after["position.s"] == pytest.approx(2.0 * shifted_params["speed"], rel=1e-12)
 
 
+def _plate_moment_and_slope(alpha, k_cp, cap):
+    """A rigid plate on a Winkler bed, strip of width 2r across the roll plane, load P, tilted
+    by α (Timoshenko's footing: contact pressure linear in the distance, never negative): the
+    whole face bears while the pressure at its edge is ≥ 0, M = k_cp α, up to M = P r/3 at
+    α₀ = P r/(3 k_cp); beyond, a triangle of pressure over the contact length a = 2r √(α₀/α)
+    carries P at a/3 from the edge: M = P (r − a/3) = cap (1 − ⅔ √(α₀/α)), cap = P r. Returns
+    |M| (N·m) and dM/dα (N·m/rad) at |α|."""
+    a0, x = cap / (3.0 * k_cp), abs(alpha)
+    if x <= a0:
+        return k_cp * x, k_cp
+    return cap * (1.0 - 2.0 / 3.0 * np.sqrt(a0 / x)), k_cp * (a0 / x) ** 1.5
+
+
 def test_centre_plate_and_side_bearers_against_the_roll_balance():
     """Body on its centre plates, cargo centred in x: each bogie takes half the roll moment
     M = ½ Σ m g (Y_i − Y_plate) of body and cargo about the centre plates (displaced
-    positions). The seated plate (Ø 2r_cp) carries it while M ≤ P r_cp, P = ½ (m + m_g) g its
-    load: relative roll α = M/k_cp and b_sb|α| below the gap, no side-bearer force. Beyond,
-    the body tips about the bowl's edge onto a side bearer: α = gap/b_sb + (M − P r_cp)/(k_sb b_sb²).
-    The roll stiffness of plate and bearers between body and bolster (the tangent's body–bolster
-    roll term beyond the assembled matrices and the friction elements' pre-slip stiffnesses,
-    which the tangent carries stuck, plus the seated k_cp in them) is k_cp seated, 0 tipped with
-    the bearer open, k_sb b_sb² on the bearer."""
+    positions). The plate (half width r_cp, load P = ½ (m + m_g) g) answers with the moment of
+    _plate_moment_and_slope, and a side bearer, once b_sb|α| passes the gap, adds
+    k_sb b_sb (b_sb|α| − gap): the relative roll α solves M_plate(α) + M_bearer(α) = |M|
+    (by bisection, here). Three loadings: seated (A_y = 0.05 m, M < P r/3), the plate's face
+    partly lifted with the bearer open (0.1 m), and on the side bearer (−0.2 m). The roll
+    stiffness of plate and bearers between body and bolster (the tangent's body–bolster roll
+    term beyond the assembled matrices and the friction elements' pre-slip stiffnesses, which
+    the tangent carries stuck, plus the seated k_cp in them) is dM/dα of the same law."""
+    from scipy.optimize import brentq
+
     from flatwagon.topology import ROLL, bolster_roll
-    for shift_y, tipped in ((0.1, False), (-0.2, True)):
+    for shift_y, state in ((0.05, "seated"), (0.1, "lifting"), (-0.2, "on the bearer")):
         p = Parameters({"cargo.shift_y": shift_y})
         model = WagonModel(p)
         lay = model.layout
@@ -106,25 +122,20 @@ def test_centre_plate_and_side_bearers_against_the_roll_balance():
         k_cp, k_sb, gap = p["centre_plate.roll_stiffness"], p["side_bearer.stiffness"], p["side_bearer.gap"]
         plate = lay.end_rows(lay.body, lay.centre_plates[0], lay.body_station).J[Y] @ q
         M = 0.5 * sum(bd.mass * g * (bd.position[1] + bd.motion.J[Y] @ q - plate) for bd in (lay.body, lay.cargo))
-        load = 0.5 * (p["body.mass"] + p["cargo.mass"]) * g
-        assert (abs(M) > load * r_cp) == tipped
+        cap = 0.5 * (p["body.mass"] + p["cargo.mass"]) * g * r_cp
+
+        def moment(x):
+            return _plate_moment_and_slope(x, k_cp, cap)[0] + k_sb * b * max(b * x - gap, 0.0)
+
+        x = brentq(lambda x: moment(x) - abs(M), 0.0, 0.1, xtol=1e-15)
+        assert state == ("seated" if abs(M) <= cap / 3 else "lifting" if b * x < gap else "on the bearer")
+        assembled = model.K + model.Bd.T @ (model.kd[:, None] * model.Bd)
         for i in range(2):
             alpha = q[ROLL] - q[bolster_roll(i)]
-            if tipped:
-                expected = -np.sign(M) * (gap / b + (abs(M) - load * r_cp) / (k_sb * b * b))
-            else:
-                expected = -M / k_cp
-                assert b * abs(alpha) < gap
-            assert alpha == pytest.approx(expected, rel=1e-6)
-        assembled = model.K + model.Bd.T @ (model.kd[:, None] * model.Bd)
+            assert alpha == pytest.approx(-np.sign(M) * x, rel=1e-6)
         Kt, _ = model.tangent(q, ZERO, TrackInput())
-        k_rel = k_cp - (Kt - assembled)[ROLL, bolster_roll(0)]
-        assert k_rel == pytest.approx(k_sb * b * b if tipped else k_cp, rel=1e-9)
-        # tipped, bearer open: between the plate's limit and the gap nothing resists
-        q_open = q.copy()
-        q_open[bolster_roll(0)] = q[ROLL] - np.sign(alpha) * 0.5 * (load * r_cp / k_cp + gap / b)
-        Kt, _ = model.tangent(q_open, ZERO, TrackInput())
-        assert k_cp - (Kt - assembled)[ROLL, bolster_roll(0)] == pytest.approx(0.0, abs=1e-6 * k_cp)
+        slope = _plate_moment_and_slope(x, k_cp, cap)[1] + (k_sb * b * b if b * x > gap else 0.0)
+        assert k_cp - (Kt - assembled)[ROLL, bolster_roll(0)] == pytest.approx(slope, rel=1e-6)
 
 
 def test_equilibrium_is_relaxed_from_perfect_track():
@@ -173,9 +184,10 @@ def test_equilibrium_over_the_whole_irregularity_range():
     has a static equilibrium at the start, with the weight on the wheels (vertical force
     balance). Run in time with the inputs held (the integrator, not the static solver, judges
     the balance) the wagon stays at rest, or, where the corners of the range put a wheel off
-    the rail at rest (a gauge narrowed by 100 mm: past the flange; opposite ±50 mm
-    cross-levels under the two bogies: a wheel load below zero), the run says so at its
-    first step; on the tame points it stays at rest."""
+    the rail at rest (a gauge narrowed by 100 mm: past the flange; a wheel load below zero,
+    which no corner reaches with the default data: opposite ±50 mm cross-levels under the
+    two bogies leave 1.8 kN), the run says so at its first step; on the tame points it stays
+    at rest."""
     from flatwagon.simulator import DivergenceError
     p = Parameters()
     limit = TrackInput.FIELDS[2][4]

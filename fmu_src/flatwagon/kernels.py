@@ -171,19 +171,24 @@ def update_slip(q, c, mats, slip):
 @njit(cache=True)
 def bolster_roll_contact(q, c, cp, i):
     """Body on bolster i in roll, beyond the seated centre plate (k_cp, in K): relative roll
-    α = θ − θ_bl,i. The seated plate carries at most P_i·r_cp (P_i its load): beyond, the body
-    tips about the bowl's edge, so the moment stays there; a side bearer closes when b_sb|α|
-    exceeds the gap and then pushes with k_sb (b_sb|α| − gap). Returns the moment on α that
-    adds to −k_cp α (N·m) and its slope −dM/dα (N·m/rad)."""
+    α = θ − θ_bl,i. The plate (half width r_cp in the roll plane, load P_i) presses on its bowl
+    as on an elastic (Winkler) bed: the seated plate's moment k_cp α holds while the whole face
+    is in contact, up to α₀ = P_i r_cp / (3 k_cp) where the pressure at one edge reaches zero;
+    beyond, the face lifts off progressively and the moment P_i r_cp (1 − ⅔ √(α₀/|α|)) tends to
+    the tipping moment P_i r_cp about the bowl's edge, with its slope k_cp (α₀/|α|)^{3/2}
+    continuous at α₀ (no kink for the integrator to step across). A side bearer closes when
+    b_sb|α| exceeds the gap and then pushes with k_sb (b_sb|α| − gap). Returns the moment on α
+    that adds to −k_cp α (N·m) and its slope −dM/dα (N·m/rad)."""
     alpha = q[ROLL_BODY] - q[ROLL_BOLSTER + i]
     for k in range(c.shape[0]):
         alpha += cp[CP_CP_ROLL_C + 8 * i + k] * c[k]
-    kcp, cap = cp[CP_CP_K], cp[CP_CP_LOAD + i] * cp[CP_CP_R]
+    kcp = cp[CP_CP_K]
+    a0 = cp[CP_CP_LOAD + i] * cp[CP_CP_R] / (3.0 * kcp)
     m, slope = 0.0, 0.0
-    if kcp * alpha > cap:
-        m, slope = kcp * alpha - cap, -kcp
-    elif kcp * alpha < -cap:
-        m, slope = kcp * alpha + cap, -kcp
+    if abs(alpha) > a0:
+        r = math.sqrt(a0 / abs(alpha))
+        m = kcp * (alpha - math.copysign(3.0 * a0 * (1.0 - 2.0 / 3.0 * r), alpha))
+        slope = -kcp * (1.0 - r * r * r)
     b, ksb = cp[CP_SB_B], cp[CP_SB_K]
     for s in (1.0, -1.0):
         closure = -s * b * alpha - cp[CP_SB_GAP]   # the body's bearer comes down on the side it rolls to

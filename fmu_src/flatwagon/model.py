@@ -394,14 +394,14 @@ class WagonModel:
 
     def _kink_fraction(self, q, dq, track):
         """The fraction of the step dq at which the first body crosses a kink of its roll on a
-        bolster (kernels.bolster_roll_contact: the seated plate's limit, a side bearer's gap), or 1."""
+        bolster (kernels.bolster_roll_contact: where its plate's face starts to lift, a side bearer's gap), or 1."""
         cp = self.cp
         c = np.concatenate([track.curvature, track.superelevation])
         s = 1.0
         for i in range(2):
             alpha = self._relative_roll(q, c, i)
             d_alpha = self._relative_roll(q + dq, c, i) - alpha
-            for kink in (cp[kn.CP_CP_LOAD + i] * cp[kn.CP_CP_R] / cp[kn.CP_CP_K], cp[kn.CP_SB_GAP] / cp[kn.CP_SB_B]):
+            for kink in (cp[kn.CP_CP_LOAD + i] * cp[kn.CP_CP_R] / (3.0 * cp[kn.CP_CP_K]), cp[kn.CP_SB_GAP] / cp[kn.CP_SB_B]):
                 for a in (kink, -kink):
                     if (alpha - a) * (alpha + d_alpha - a) < 0.0:
                         s = min(s, (a - alpha) / d_alpha)
