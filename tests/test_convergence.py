@@ -24,9 +24,10 @@ def steady_figures(point, step, curve=100.0):
     return steady_stats(res, sc, settle=sweep.settle)
 
 
-# the study's figures (window means and stds behind its plots and comparison table) and the
-# point where the long-run study found the largest change of body.y.mean (0.87 %, 50 km/h,
-# A_y = −0.2 m; docs/study.md, "Convergence")
+# the study's figures (window means and stds behind its plots and comparison table) at a point
+# of the long-run study with the body on a side bearer at cant excess (50 km/h, A_y = −0.2 m;
+# docs/study.md, "Convergence": there body.y.mean changes by ≤ 0.22 % over all its points;
+# at 90 km/h the 100 m curve leaves fewer than 300 steady samples); measured 0.03–0.10 %
 FIGURES = ("body.y.mean", "body.roll.mean", "wheel.Y[1].right.mean", "body.yaw.std")
 POINT = {"speed_kmh": 50.0, "cargo.shift_x": 0.77, "cargo.shift_y": -0.2}
 

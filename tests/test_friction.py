@@ -112,12 +112,12 @@ def curve_run(times, params=None, dt=0.01):
 def test_centre_plate_keeps_its_turning_resistance_in_a_long_steady_curve():
     """Eq. (53), S_ψ·sign(Δψ): entering the curve the bogies turn against the body by ≈ κℓ =
     8 mrad, far beyond the pre-slip rotation S_ψ/k_ψ,ps = 0.45 mrad, so the centre plates slide
-    at S_ψ and then stick: the moment opposes the turn and is held, not relaxed, from 50 s to
-    70 s after entry (to 1e-4: what is left of the entry transient, a sway of cargo and body
-    that decays by only ≈ 0.15 1/s with the wedges stuck and the body rocking on its centre
-    plates: ±20 N·m at 22 s, ±1 N·m at 42 s), no friction element slips meanwhile, and the
-    guiding forces stay."""
-    (o1, f1, s1, _), (o2, f2, s2, sim) = curve_run([52.0, 72.0])
+    at S_ψ and then stick: the moment opposes the turn and is held, not relaxed, from 60 s to
+    80 s after entry (to 1e-4: what is left of the entry transient, a sway of cargo and body
+    that decays slowly with the wedges stuck and the body rocking on its partly lifted centre
+    plates: ±40 N·m at 22 s, ±1.5 N·m at 42 s, ±0.15 N·m at 62 s), no friction element slips
+    meanwhile, and the guiding forces stay."""
+    (o1, f1, s1, _), (o2, f2, s2, sim) = curve_run([62.0, 82.0])
     m = sim.model
     S_psi = m.params["centre_plate.friction_moment"]
     rows = [m.element_names.index(f"centre_plate[{i}]") for i in (1, 2)]
