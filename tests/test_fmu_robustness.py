@@ -340,3 +340,23 @@ def test_instantiation_makes_no_new_slave_class(md, unzipdir, vr):
         close(make(md, unzipdir, vr))
     assert slave_classes() == before == 1
     assert sys.path == path          # pythonfmu's extra entry for the resources folder is dropped
+
+
+def test_a_freed_instance_leaves_nothing_to_the_garbage_collector(md, unzipdir, vr):
+    # an instance in a reference cycle outlives fmi2FreeInstance until the collector runs:
+    # dead instances then pile up between collections and fragment the heap (~25 KiB of RSS
+    # per cycle, benchmarks/memory.py)
+    fmu = make(md, unzipdir, vr)
+    fmu.doStep(0.0, H)
+    gc.collect()
+    gc.disable()
+    gc.set_debug(gc.DEBUG_SAVEALL)
+    try:
+        close(fmu)
+        gc.collect()
+        owners = {getattr(o, "__module__", None) or type(o).__module__ for o in gc.garbage}
+    finally:
+        gc.set_debug(0)
+        gc.garbage.clear()
+        gc.enable()
+    assert not [m for m in owners if isinstance(m, str) and m.startswith(("flatwagon_fmu_slave", "_flatwagon_fmu_"))]

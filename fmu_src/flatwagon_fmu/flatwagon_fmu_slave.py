@@ -177,6 +177,13 @@ def _shape_problem(ref, got, where):
     return None if type(got) is type(ref) else f"{where} = {got!r} has the wrong type"
 
 
+def _accessors(values, vr):
+    # closures over the value buffer, not over the instance: an instance that its variables
+    # refer back to is a reference cycle, left to the garbage collector when the host frees
+    # it (several dead instances pile up between collections and fragment the heap)
+    return (lambda: float(values[vr])), (lambda x: values.__setitem__(vr, float(x)))
+
+
 def _load_model(resources, info):
     """(package, simulator module) of the model shipped in `resources`, imported under the
     build's private name; reused when already imported (same name = same build)."""
@@ -241,7 +248,9 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
         if sys.path and sys.path.count(sys.path[0]) > 1:
             del sys.path[0]
         self._status = Fmi2Status.ok          # worst status of the current call (status bridge)
-        self._status_word = (ctypes.c_int32 * 1)(0)
+        # numpy, not ctypes arrays: ctypes makes a new array type per instance when none is
+        # alive, and a type is a reference cycle that only the garbage collector frees
+        self._status_word = np.zeros(1, np.int32)
         self._info = _read_build_info(self.resources) or {}
         self._guid = _read_guid(self.resources)
         self.version = self._info.get("version")
@@ -261,8 +270,7 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
         self._values = np.array([0.0] * N_IN + [0.0] * N_OUT + [p.default for p in table])
         self._kinds = np.array([KIND_INPUT] * N_IN + [KIND_OUTPUT] * N_OUT + [KIND_PARAMETER] * len(table),
                                np.int8)
-        self._flags = (ctypes.c_int32 * 2)()
-        self._flag_array = np.ctypeslib.as_array(self._flags)   # the same memory, for the kernels
+        self._flags = np.zeros(2, np.int32)
         self._flags[READY] = 1               # start values: nothing to compute before initialisation
         self._param_names = [p.name for p in table]
         self._is_output = (self._kinds == KIND_OUTPUT).tolist()
@@ -292,10 +300,9 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
             self._error(f"{self._failure}:\n{self._load_error}")
 
     def _register(self, name, causality, variability, initial, description):
-        vr = len(self.vars)
+        getter, setter = _accessors(self._values, len(self.vars))
         var = Real(name, causality=causality, variability=variability, initial=initial,
-                   description=description, getter=lambda: float(self._values[vr]),
-                   setter=lambda x: self._values.__setitem__(vr, float(x)))
+                   description=description, getter=getter, setter=setter)
         self.register_variable(var, nested=False)
 
     # -- statuses and logging -----------------------------------------------------------
@@ -389,7 +396,7 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
                 return False
             t = current_time - self._t0
             try:     # inputs from the buffer, step and outputs into it: one compiled call
-                sim.advance_shared(t + step_size, self._values, N_IN, self._out_index, OUT_LO, self._flag_array)
+                sim.advance_shared(t + step_size, self._values, N_IN, self._out_index, OUT_LO, self._flags)
             except self._sim_mod.InputError as exc:
                 self._error(f"do_step at t = {current_time:.6g} s rejected an input: {exc}; "
                             "state unchanged", Fmi2Status.discard)
@@ -428,7 +435,7 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
     def _publish_outputs(self):
         """The outputs of the current state into the shared buffer; the bridge answers gets
         from it when they are all finite, else the next get comes here and says which."""
-        self._sim.publish(self._values, self._out_index, OUT_LO, self._flag_array)
+        self._sim.publish(self._values, self._out_index, OUT_LO, self._flags)
 
     def get_real(self, vrs):
         self._begin()
@@ -466,9 +473,9 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
     def get_string(self, vrs):
         # the status bridge asks for the addresses of what it shares; there are no string variables
         self._begin()
-        shared = {STATUS_ADDRESS_VR: str(ctypes.addressof(self._status_word)),
+        shared = {STATUS_ADDRESS_VR: str(self._status_word.ctypes.data),
                   VALUES_ADDRESS_VR: (f"{self._values.ctypes.data} {self._kinds.ctypes.data} "
-                                      f"{ctypes.addressof(self._flags)} {self._n_vars}")}
+                                      f"{self._flags.ctypes.data} {self._n_vars}")}
         return [shared.get(vr, "") for vr in vrs]
 
     def _no_variables(self, what, vrs):
