@@ -8,7 +8,7 @@ REPO = Path(__file__).resolve().parent.parent
 DOC = REPO / "docs" / "performance.md"
 HEADER = """# Performance
 
-Speed figures of the model and the FMU. Each section is written by the benchmark named in its
+Speed and memory figures of the model and the FMU. Each section is written by the benchmark named in its
 heading, run with `--write-doc`, and says the command that produced it and how loaded the
 machine was; rerun the command to refresh it.
 """
