@@ -31,7 +31,8 @@ the output into its section of docs/performance.md.
 
 Run: python benchmarks/memory.py [path/to/FlatWagon.fmu] [--cycles N] [--hold] [--trivial] [--collect]
 [--write-doc]
-(default: dist/FlatWagon.fmu, built first when missing)
+(default: dist/FlatWagon.fmu, built first when missing; another FMU, e.g. dist/TrackLayout.fmu,
+gets a section of its own with --write-doc)
 """
 from __future__ import annotations
 
@@ -47,6 +48,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from perfdoc import Lines, write_section  # noqa: E402
 
 WARMUP = 10
+DEFAULT_FMU = "dist/FlatWagon.fmu"
 
 
 class _MallInfo2(ctypes.Structure):
@@ -110,7 +112,7 @@ def leftovers(md, unzip, host_modules) -> tuple[int, int]:
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("fmu", nargs="?", default="dist/FlatWagon.fmu")
+    ap.add_argument("fmu", nargs="?", default=DEFAULT_FMU)
     ap.add_argument("--cycles", type=int, default=200)
     ap.add_argument("--hold", action="store_true", help="keep the library loaded (one more instance alive)")
     ap.add_argument("--trivial", action="store_true", help="cycle a trivial pythonfmu FMU instead")
@@ -163,7 +165,8 @@ def main(argv=None):
         + f"; {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
     say()
     say(f"- once per process (trimmed RSS): the first cycle {(first['trimmed'] - before['trimmed']) / 1024:+.1f} MiB "
-        f"(the modules and compiled kernels the first instance loads into the host), warm-up cycles 2-{WARMUP} "
+        f"(the modules, and FlatWagon's compiled kernels, that the first instance loads into the host), "
+        f"warm-up cycles 2-{WARMUP} "
         f"{(start['trimmed'] - first['trimmed']) / 1024:+.2f} MiB")
     say(f"- RSS as it is: {per_cycle('rss')}")
     say(f"- RSS after malloc_trim: {per_cycle('trimmed')}")
@@ -174,6 +177,8 @@ def main(argv=None):
     if args.write_doc:
         options = "".join(f" {o}" for o, on in (("--hold", args.hold), ("--trivial", args.trivial),
                                                         ("--collect", args.collect)) if on)
+        if not args.trivial and args.fmu != DEFAULT_FMU:     # a section per FMU (TrackLayout's)
+            options = f" {args.fmu}{options}"
         cycles = f" --cycles {n}" if n != 200 else ""
         write_section(f"## Memory per instance cycle (benchmarks/memory.py{options})",
                       f"python benchmarks/memory.py{cycles}{options}", out.lines)

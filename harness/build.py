@@ -11,8 +11,10 @@ warm-up, TrackLayout (no numba) the XML post-processing of `postprocess_model_de
 
 Steps (each pythonfmu/numba step in a subprocess, so the caller's sys.modules stays clean):
 1. stage the slave script under a name unique to the build (`flatwagon_fmu_slave_<hash>`,
-   hash of the slave and model sources), the model package as `flatwagon_model/` and
-   `flatwagon_build.json` (private package name, source stamps, version);
+   hash of the slave and model sources), next to it the support module both slaves share
+   (fmu_src/flatwagon_fmu/slave_support.py as `flatwagon_fmu_slave_<hash>_support`), the
+   model package as `flatwagon_model/` and `flatwagon_build.json` (private package name,
+   source stamps, version);
 2. pythonfmu builds the FMU; the slave's `to_xml` writes the complete modelDescription.xml;
 3. warm-up: the FMU is extracted and run from fmpy, which compiles the numba kernels into
    the extraction's cache; the cache (and the .pyc files) go into the final FMU, so that a
@@ -43,6 +45,7 @@ REPO = Path(__file__).resolve().parent.parent
 FMU_SRC = REPO / "fmu_src"
 SLAVE_SRC = FMU_SRC / "flatwagon_fmu" / "flatwagon_fmu_slave.py"
 BRIDGE_SRC = FMU_SRC / "flatwagon_fmu" / "status_bridge.c"
+SUPPORT_SRC = FMU_SRC / "flatwagon_fmu" / "slave_support.py"   # both slaves': <slave module>_support
 MODEL_SRC = FMU_SRC / "flatwagon"
 REFERENCE_XML = REPO / "modelDescription" / "modelDescription.xml"
 MODEL_IDENTIFIER = "FlatWagon"
@@ -198,7 +201,7 @@ def build_hash(kind: FmuKind | None = None) -> str:
     """Identity of the code an FMU runs: the slave and the model sources."""
     kind = kind or globals()["FLATWAGON"]
     h = hashlib.sha256(BUILD_FORMAT.encode())
-    for path in [kind.slave_src, BRIDGE_SRC, *kind.sources()]:
+    for path in [kind.slave_src, SUPPORT_SRC, BRIDGE_SRC, *kind.sources()]:
         h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()[:12]
 
@@ -280,6 +283,8 @@ def _stage(stage: Path, h: str, kind: FmuKind | None = None) -> tuple[Path, list
     kind = kind or FLATWAGON
     slave = stage / f"{kind.slave_src.stem}_{h}.py"
     shutil.copy2(kind.slave_src, slave)
+    support = stage / f"{slave.stem}_support.py"
+    shutil.copy2(SUPPORT_SRC, support)
     model = stage / kind.model_dir
     model.mkdir()
     stamps = kind.stage_model(model)
@@ -288,7 +293,7 @@ def _stage(stage: Path, h: str, kind: FmuKind | None = None) -> tuple[Path, list
     if kind is FLATWAGON:
         info["package"] = f"_flatwagon_fmu_{h}"
     (stage / kind.build_info).write_text(json.dumps(info, indent=1, sort_keys=True) + "\n")
-    return slave, [model, stage / kind.build_info]
+    return slave, [support, model, stage / kind.build_info]
 
 
 def normalised_xml(text: str) -> str:

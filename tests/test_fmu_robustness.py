@@ -5,7 +5,6 @@ the bridge's messages, the start from irregular track, memory per instance).
 Driven with fmpy's FMU2Slave from one extraction (fixtures of test_fmu.py)."""
 from __future__ import annotations
 
-import gc
 import json
 import math
 import re
@@ -21,6 +20,7 @@ from flatwagon import TABLE, Parameters
 from flatwagon import kernels as kn
 from flatwagon.topology import N
 from flatwagon.simulator import Simulator
+from leaks import garbage_modules, slave_classes
 from test_fmu import H, Log, close, make, md, unzipdir, vr, fmu_path  # noqa: F401 (fixtures)
 
 ETA_V = [f"track.eta_v[{w}].{j}" for w in range(1, 5) for j in ("left", "right")]
@@ -330,33 +330,17 @@ def test_start_at_the_declared_ends_of_the_irregularity_inputs(md, unzipdir, vr)
 def test_instantiation_makes_no_new_slave_class(md, unzipdir, vr):
     # pythonfmu executes the slave file again at every instantiation and keeps every class
     # it finds there: the slave hands back the class of the first execution
-    def slave_classes():
-        gc.collect()
-        return sum(1 for o in gc.get_objects() if isinstance(o, type) and o.__name__ == "FlatWagon"
-                   and o.__module__.startswith("flatwagon_fmu_slave"))
     close(make(md, unzipdir, vr))
-    before, path = slave_classes(), list(sys.path)
+    before, path = slave_classes("FlatWagon", "flatwagon_fmu_slave"), list(sys.path)
     for _ in range(3):
         close(make(md, unzipdir, vr))
-    assert slave_classes() == before == 1
+    assert slave_classes("FlatWagon", "flatwagon_fmu_slave") == before == 1
     assert sys.path == path          # pythonfmu's extra entry for the resources folder is dropped
 
 
 def test_a_freed_instance_leaves_nothing_to_the_garbage_collector(md, unzipdir, vr):
-    # an instance in a reference cycle outlives fmi2FreeInstance until the collector runs:
-    # dead instances then pile up between collections and fragment the heap (~25 KiB of RSS
-    # per cycle, benchmarks/memory.py)
+    # (~25 KiB of RSS per cycle when it did, benchmarks/memory.py)
     fmu = make(md, unzipdir, vr)
     fmu.doStep(0.0, H)
-    gc.collect()
-    gc.disable()
-    gc.set_debug(gc.DEBUG_SAVEALL)
-    try:
-        close(fmu)
-        gc.collect()
-        owners = {getattr(o, "__module__", None) or type(o).__module__ for o in gc.garbage}
-    finally:
-        gc.set_debug(0)
-        gc.garbage.clear()
-        gc.enable()
-    assert not [m for m in owners if isinstance(m, str) and m.startswith(("flatwagon_fmu_slave", "_flatwagon_fmu_"))]
+    owners = garbage_modules(lambda: close(fmu))
+    assert not [m for m in owners if m.startswith(("flatwagon_fmu_slave", "_flatwagon_fmu_"))]

@@ -3,6 +3,7 @@ masters: the project's own (run_ssp), fmpy's simulate_ssp and libcosim, against 
 from __future__ import annotations
 
 import math
+import sys
 import zipfile
 
 import numpy as np
@@ -17,6 +18,7 @@ from flatwagon_harness.simulation import run_fmu
 from flatwagon_harness.scenario_file import run_in_window
 from flatwagon_harness.ssp import (DEFAULT_SCENARIO, build_ssp, run_ssp, run_ssp_fmpy, run_ssp_libcosim,
                                    validate_ssp)
+from leaks import garbage_modules, slave_classes
 
 SHORT = """
 name = "ssp check"
@@ -143,6 +145,40 @@ def test_track_fmu_defaults_run_the_packed_scenario(track_fmu, md, tmp_path):
     np.testing.assert_array_equal(fmu.getReal(outs), sc.track.fmu_inputs(sc.start + 130.25, sc.wheelset_x))
     fmu.terminate()
     fmu.freeInstance()
+
+
+def _track_cycle(track_fmu, unzip, md, free=True):
+    """An instance initialised and stepped, freed (free=False: returned as it is)."""
+    fmu, vr = _track_instance(track_fmu, unzip, md)
+    fmu.exitInitializationMode()
+    for k in range(10):
+        fmu.setReal([vr["position.s"]], [k * 0.02])
+        fmu.doStep(k * 1e-3, 1e-3)
+    fmu.getReal([vr["track.eta_v[1].left"]])
+    fmu.terminate()
+    if not free:
+        return fmu
+    fmu.freeInstance()
+
+
+def test_track_fmu_instantiation_makes_no_new_slave_class(track_fmu, md, tmp_path):
+    # pythonfmu executes the slave file again at every instantiation and keeps every class
+    # it finds there: the slave hands back the class of the first execution
+    unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
+    _track_cycle(track_fmu, unzip, md)
+    before, path = slave_classes("TrackLayout", "tracklayout_fmu_slave"), list(sys.path)
+    for _ in range(3):
+        _track_cycle(track_fmu, unzip, md)
+    assert slave_classes("TrackLayout", "tracklayout_fmu_slave") == before == 1
+    assert sys.path == path          # pythonfmu's extra entry for the resources folder is dropped
+
+
+def test_a_freed_track_fmu_instance_leaves_nothing_to_the_garbage_collector(track_fmu, md, tmp_path):
+    # as FlatWagon's (test_fmu_robustness): ~55 KiB of RSS per instance cycle when it did
+    unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
+    fmu = _track_cycle(track_fmu, unzip, md, free=False)
+    owners = garbage_modules(fmu.freeInstance)
+    assert not [m for m in owners if m.startswith(("tracklayout_fmu_slave", "_tracklayout_fmu_"))]
 
 
 @pytest.fixture(scope="module")

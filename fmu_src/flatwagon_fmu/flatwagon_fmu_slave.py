@@ -32,7 +32,6 @@ anything else (parameters, bad value references, outputs not yet published) come
 So outputs are published into the buffer after every state change (initialisation, do_step,
 set_fmu_state), and do_step takes the inputs from the buffer when the `inputs_set` flag is up.
 """
-import ctypes
 import importlib.util
 import json
 import math
@@ -46,6 +45,8 @@ import numpy as np
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.default_experiment import DefaultExperiment
 from pythonfmu.enums import Fmi2Status
+
+_support = importlib.import_module(__name__ + "_support")   # slave_support.py of this build
 
 BUILD_INFO = "flatwagon_build.json"
 MODEL_DIR = "flatwagon_model"
@@ -177,13 +178,6 @@ def _shape_problem(ref, got, where):
     return None if type(got) is type(ref) else f"{where} = {got!r} has the wrong type"
 
 
-def _accessors(values, vr):
-    # closures over the value buffer, not over the instance: an instance that its variables
-    # refer back to is a reference cycle, left to the garbage collector when the host frees
-    # it (several dead instances pile up between collections and fragment the heap)
-    return (lambda: float(values[vr])), (lambda x: values.__setitem__(vr, float(x)))
-
-
 def _load_model(resources, info):
     """(package, simulator module) of the model shipped in `resources`, imported under the
     build's private name; reused when already imported (same name = same build)."""
@@ -211,30 +205,13 @@ def _load_model(resources, info):
     return pkg, simulator
 
 
-def _defined_once(mcs, name, bases, namespace):
-    # pythonfmu executes this file again at every instantiation, in a fresh namespace, and
-    # keeps a reference to every class it finds there for good (~50 KiB per instance with
-    # the functions and code of a new FlatWagon class): hand it the class of the first
-    # execution instead. Functions defined here see the module's dict as globals().
-    cls = globals().get(name)
-    if isinstance(cls, type) and cls.__module__ == namespace.get("__module__"):
-        if "__classcell__" in namespace:          # the new body's super() then means cls
-            namespace["__classcell__"].cell_contents = cls
-        return cls
-    return type(Fmi2Slave).__new__(mcs, name, bases, namespace)
+# pythonfmu executes this file again at every instantiation: what it would keep of each
+# execution, and the reference it releases, are taken care of by the shared slave support
+# (slave_support.py, shipped next to this file; see its docstring)
+_support.keep_module_dict(globals())
 
 
-# pythonfmu also releases a reference to this module's dict at each execution of the file
-# that it never took (PyModule_GetDict's is borrowed); the leaked classes used to hold
-# enough references to hide that. Take the one it will release, or the dict is freed.
-ctypes.pythonapi.Py_IncRef(ctypes.py_object(globals()))
-
-# made with type() and reused, so that the re-execution creates no new class of its own
-_DefinedOnce = globals().get("_DefinedOnce") or type("_DefinedOnce", (type(Fmi2Slave),),
-                                                     {"__new__": _defined_once})
-
-
-class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
+class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
     author = "FlatWagon"
     license = "MIT"
     description = ("44-DOF flat wagon-cargo-track model with a shifted cargo centre of mass "
@@ -243,10 +220,7 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        # pythonfmu puts the resources folder in front of sys.path at every instantiation
-        # (sys.path would grow by one entry per instance): keep one
-        if sys.path and sys.path.count(sys.path[0]) > 1:
-            del sys.path[0]
+        _support.drop_repeated_path()      # pythonfmu's resources folder in sys.path once more
         self._status = Fmi2Status.ok          # worst status of the current call (status bridge)
         # numpy, not ctypes arrays: ctypes makes a new array type per instance when none is
         # alive, and a type is a reference cycle that only the garbage collector frees
@@ -300,7 +274,7 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
             self._error(f"{self._failure}:\n{self._load_error}")
 
     def _register(self, name, causality, variability, initial, description):
-        getter, setter = _accessors(self._values, len(self.vars))
+        getter, setter = _support.accessors(self._values, len(self.vars))
         var = Real(name, causality=causality, variability=variability, initial=initial,
                    description=description, getter=getter, setter=setter)
         self.register_variable(var, nested=False)
@@ -664,9 +638,5 @@ class FlatWagon(Fmi2Slave, metaclass=_DefinedOnce):
         return root
 
 
-# pythonfmu's re-execution (a namespace of its own: see _defined_once) also keeps, for good,
-# the names of every class bound in that namespace (~5 KiB per instance for the imported
-# ones): leave it only the slave class
-if globals() is not locals():
-    for _name in [n for n, v in locals().items() if isinstance(v, type) and n != "FlatWagon"]:
-        del locals()[_name]
+# pythonfmu's re-execution keeps every class bound in its namespace: leave it only this one
+_support.forget_classes(locals(), globals(), "FlatWagon")

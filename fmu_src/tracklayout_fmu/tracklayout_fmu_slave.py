@@ -24,18 +24,25 @@ Parameters:
 Code identity as in the FlatWagon slave: the build installs this script as
 `tracklayout_fmu_slave_<hash>` and the track package as `resources/tracklayout_model/`
 imported under a private name read from `resources/tracklayout_build.json`. No numba.
+
+Memory as in the FlatWagon slave (slave_support.py, shipped next to this file): pythonfmu's
+re-execution of this file at every instantiation gets the class of the first execution, and
+nothing refers back to an instance, so fmi2FreeInstance frees it at once.
 """
-import ctypes
 import importlib.util
 import json
 import math
 import os
 import sys
 import traceback
+import weakref
 
+import numpy as np
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real, String
 from pythonfmu.default_experiment import DefaultExperiment
 from pythonfmu.enums import Fmi2Status
+
+_support = importlib.import_module(__name__ + "_support")   # slave_support.py of this build
 
 BUILD_INFO = "tracklayout_build.json"
 MODEL_DIR = "tracklayout_model"
@@ -70,7 +77,15 @@ def _load(resources):
     return info, pkg, importlib.import_module(name + ".scenario_file")
 
 
-class TrackLayout(Fmi2Slave):
+def _attribute(ref, name):
+    # (getter, setter) of an attribute of the instance behind the weak reference `ref`
+    return (lambda: getattr(ref(), name)), (lambda x: setattr(ref(), name, x))
+
+
+_support.keep_module_dict(globals())     # pythonfmu's re-execution: see slave_support.py
+
+
+class TrackLayout(Fmi2Slave, metaclass=_support.DefinedOnce):
     author = "FlatWagon"
     license = "MIT"
     description = ("Track layout and irregularities of a FlatWagon scenario as the 24 track inputs "
@@ -79,8 +94,9 @@ class TrackLayout(Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        _support.drop_repeated_path()      # pythonfmu's resources folder in sys.path once more
         self._status = Fmi2Status.ok
-        self._status_word = (ctypes.c_int32 * 1)(0)
+        self._status_word = np.zeros(1, np.int32)   # not ctypes: a new array type (a cycle) per instance
         self._load_error = None
         defaults = (4.5, 0.925)
         try:
@@ -90,34 +106,38 @@ class TrackLayout(Fmi2Slave):
             self.version = self._info.get("version")
         except Exception:
             self._load_error = traceback.format_exc()
-        self._values = [0.0] + [0.0] * N_OUT + list(defaults)
+        self._values = [0.0] + [0.0] * N_OUT + list(defaults)   # never re-bound: the accessors hold it
         self._scenario = DEFAULT_SCENARIO
         self._run_in = DEFAULT_RUN_IN
         self._track = None          # (key, track, start, x_w) of the parsed scenario
         self._stale = True
         self._initialised = False
         self._failure = None
+        # the variables' getters and setters refer to the value buffer, or to the instance
+        # through a weak reference, never to the instance itself: an instance that its
+        # variables refer back to is a reference cycle, freed by the garbage collector only.
+        # pythonfmu calls them from none of the methods this class answers with (every get,
+        # set and FMU state call), so they are plain storage, without the checks of set_real
+        ref = weakref.ref(self)
         self._reg(Real("position.s", causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
-                       description="distance travelled by the wagon centre (FlatWagon's position.s)",
-                       getter=lambda: self._values[VR_S], setter=self._set_s))
-        for k, name in enumerate(OUTPUT_NAMES):
+                       description="distance travelled by the wagon centre (FlatWagon's position.s)"))
+        for name in OUTPUT_NAMES:
             self._reg(Real(name, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
-                           initial=Fmi2Initial.calculated, description=self._describe(name),
-                           getter=(lambda k=k: self._output(k))))
-        for vr, name, desc in ((VR_L, "wagon.half_base", "half the distance between the bogie centres (l)"),
-                               (VR_L1, "bogie.half_wheelbase", "half the wheelbase of a bogie (l1)")):
+                           initial=Fmi2Initial.calculated, description=self._describe(name)))
+        for name, desc in (("wagon.half_base", "half the distance between the bogie centres (l)"),
+                           ("bogie.half_wheelbase", "half the wheelbase of a bogie (l1)")):
             self._reg(Real(name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
-                           initial=Fmi2Initial.exact, description=desc,
-                           getter=(lambda vr=vr: self._values[vr]),
-                           setter=(lambda x, vr=vr: self._set_param(vr, x))))
+                           initial=Fmi2Initial.exact, description=desc))
+        getter, setter = _attribute(ref, "_scenario")
         self._reg(String("track.scenario", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
                          initial=Fmi2Initial.exact,
                          description="FlatWagon scenario: TOML text, or a scenario file (relative: in resources/scenarios)",
-                         getter=lambda: self._scenario, setter=self._set_scenario))
+                         getter=getter, setter=setter), buffered=False)
+        getter, setter = _attribute(ref, "_run_in")
         self._reg(Real("track.run_in", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
                        initial=Fmi2Initial.exact,
                        description="distance over which the irregularities fade in from the start (0: none)",
-                       getter=lambda: self._run_in, setter=lambda x: self._set_param(VR_RUN_IN, x)))
+                       getter=getter, setter=setter), buffered=False)
         if self._load_error:
             self._error(f"the track model could not be loaded from the FMU resources:\n{self._load_error}")
 
@@ -130,7 +150,9 @@ class TrackLayout(Fmi2Slave):
                 "superelevation": "superelevation (cant)", "eta_v": "vertical irregularity",
                 "eta_h": "lateral irregularity"}[q] + f" at {where}"
 
-    def _reg(self, var):
+    def _reg(self, var, buffered=True):
+        if buffered:            # value reference = index in self._values
+            var.getter, var.setter = _support.accessors(self._values, len(self.vars))
         self.register_variable(var, nested=False)
 
     # -- statuses -----------------------------------------------------------------------
@@ -210,9 +232,6 @@ class TrackLayout(Fmi2Slave):
         self._values[VR_OUT:VR_OUT + N_OUT] = [float(x) for x in track.fmu_inputs(start + s, x_w)]
         self._stale = False
 
-    def _output(self, k):
-        return self._values[VR_OUT + k]
-
     def get_real(self, vrs):
         self._begin()
         try:
@@ -235,7 +254,7 @@ class TrackLayout(Fmi2Slave):
 
     def get_string(self, vrs):
         self._begin()
-        return [str(ctypes.addressof(self._status_word)) if vr == STATUS_ADDRESS_VR
+        return [str(self._status_word.ctypes.data) if vr == STATUS_ADDRESS_VR
                 else self._scenario if vr == VR_SCENARIO else "" for vr in vrs]
 
     def set_string(self, vrs, values):
@@ -293,7 +312,7 @@ class TrackLayout(Fmi2Slave):
         if state.get("tracklayout_fmu_state") != 1:
             self._error("set_fmu_state refused: not a TrackLayout FMU state")
             return
-        self._values = [float(x) for x in state["values"]]
+        self._values[:] = [float(x) for x in state["values"]]
         self._scenario = state["scenario"]
         self._run_in = float(state["run_in"])
         self._initialised = bool(state["initialised"])
@@ -308,3 +327,7 @@ class TrackLayout(Fmi2Slave):
         if self._load_error:
             raise RuntimeError(f"track model not loadable from {self.resources}:\n{self._load_error}")
         return super().to_xml(options)
+
+
+# pythonfmu's re-execution keeps every class bound in its namespace: leave it only this one
+_support.forget_classes(locals(), globals(), "TrackLayout")

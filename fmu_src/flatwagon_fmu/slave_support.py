@@ -1,0 +1,74 @@
+"""What the FMU slaves (FlatWagon, TrackLayout) do about pythonfmu's instantiation, so that
+an instance cycle (instantiate ... fmi2FreeInstance) leaves nothing behind.
+
+The build (harness/build.py) ships this file next to each slave as `<slave module>_support.py`
+(a name unique to the build, like the slave's); a slave imports it at module level with
+`importlib.import_module(__name__ + "_support")` (pythonfmu has put resources/ on sys.path)
+and uses it as follows:
+
+    _support.keep_module_dict(globals())                 # every execution of the file
+    class Slave(Fmi2Slave, metaclass=_support.DefinedOnce): ...
+        def __init__(self, **kwargs):
+            super().__init__(**kwargs)
+            _support.drop_repeated_path()
+            getter, setter = _support.accessors(self._values, vr)   # per variable
+    _support.forget_classes(locals(), globals(), "Slave")  # last line of the file
+
+What pythonfmu (0.7) does at every instantiation, and the answer here:
+* it executes the slave file again, in a fresh namespace whose globals are the module's
+  dict, and keeps a reference to every class bound in that namespace for good: a new slave
+  class per instance (~50 KiB with its functions and code: `DefinedOnce` hands back the
+  first one) and the classes the file imports (~5 KiB of names: `forget_classes`);
+* it releases a reference to the module's dict that it never took (PyModule_GetDict's is
+  borrowed); the leaked classes used to hold enough references to hide that: take the one
+  it will release (`keep_module_dict`), or the dict is freed under the module;
+* it puts the resources folder in front of sys.path again (`drop_repeated_path`).
+And a variable's getter and setter must not refer to the instance (`accessors`): an instance
+that its variables refer back to is a reference cycle, left to the garbage collector when the
+host frees it (dead instances pile up between collections and fragment the heap). Both slaves
+answer every get, set and FMU state call themselves; the accessors are there so that
+pythonfmu does not install its own, which close over the instance.
+"""
+import ctypes
+import sys
+
+from pythonfmu import Fmi2Slave
+
+
+def accessors(values, vr):
+    """(getter, setter) of entry `vr` of the value buffer `values`: closures over the buffer,
+    not over the instance."""
+    return (lambda: float(values[vr])), (lambda x: values.__setitem__(vr, float(x)))
+
+
+class DefinedOnce(type(Fmi2Slave)):
+    """Metaclass of a slave class: the class statement executed again (pythonfmu's
+    re-execution of the file) hands back the class of the first execution, the import."""
+
+    def __new__(mcs, name, bases, namespace, **kwargs):
+        module = sys.modules.get(namespace.get("__module__"))   # its dict: the re-execution's globals
+        cls = getattr(module, name, None)
+        if isinstance(cls, mcs) and cls.__module__ == namespace.get("__module__"):
+            if "__classcell__" in namespace:          # the new body's super() then means cls
+                namespace["__classcell__"].cell_contents = cls
+            return cls
+        return super().__new__(mcs, name, bases, namespace, **kwargs)
+
+
+def keep_module_dict(module_globals):
+    """The reference to the module's dict that pythonfmu releases after this execution."""
+    ctypes.pythonapi.Py_IncRef(ctypes.py_object(module_globals))
+
+
+def drop_repeated_path():
+    """Drop the resources folder that pythonfmu has put in front of sys.path once more."""
+    if sys.path and sys.path.count(sys.path[0]) > 1:
+        del sys.path[0]
+
+
+def forget_classes(namespace, module_globals, keep):
+    """In pythonfmu's re-execution (a namespace of its own), unbind every class name but the
+    slave's, so that pythonfmu keeps none of them."""
+    if namespace is not module_globals:
+        for name in [n for n, v in namespace.items() if isinstance(v, type) and n != keep]:
+            del namespace[name]
