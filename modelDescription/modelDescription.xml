@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="de6922f6-f862-11f1-a9be-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-15T08:38:15+00:00" variableNamingConvention="structured" description="44-DOF flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="34645c20-f886-11f1-9d23-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-15T12:51:12+00:00" variableNamingConvention="structured" description="44-DOF flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
 	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="FlatWagon" canNotUseMemoryManagementFunctions="true"/>
 	<UnitDefinitions>
 		<Unit name="1">
@@ -493,10 +493,10 @@
 		<ScalarVariable name="centre_plate.height" valueReference="142" description="centre-plate bearing surface above rail (the pivot of the body on the bolster)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="m" min="0.3" max="1.5" start="0.806"/>
 		</ScalarVariable>
-		<ScalarVariable name="centre_plate.radius" valueReference="143" description="centre-bowl radius: the body tips about its edge when the roll moment exceeds the load times r_cp (r_cp)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="centre_plate.radius" valueReference="143" description="centre-bowl radius: the plate's face starts to lift at a roll moment of load times r_cp/3, the body tips about the bowl's edge at load times r_cp (r_cp)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="m" min="0.01" max="0.5" start="0.15"/>
 		</ScalarVariable>
-		<ScalarVariable name="centre_plate.roll_stiffness" valueReference="144" description="roll stiffness of the seated centre plate (contact and bolster flexure) (k_cp)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="centre_plate.roll_stiffness" valueReference="144" description="roll stiffness of the centre plate with its whole face bearing (contact and bolster flexure) (k_cp)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N*m/rad" min="100000" max="1000000000" start="30000000"/>
 		</ScalarVariable>
 		<ScalarVariable name="centre_plate.roll_damping" valueReference="145" description="viscous roll damping of body on bolster (≈ 20 % of critical for the bolster's roll on k_cp) (β_cp)" causality="parameter" variability="fixed" initial="exact">
