@@ -19,6 +19,8 @@ from flatwagon_harness.scenario_file import run_in_window
 from flatwagon_harness.ssp import (DEFAULT_SCENARIO, build_ssp, run_ssp, run_ssp_fmpy, run_ssp_libcosim,
                                    validate_ssp)
 from leaks import garbage_modules, slave_classes
+from test_fmu import Log, make
+from test_fmu_robustness import refused, seal, unseal
 
 SHORT = """
 name = "ssp check"
@@ -54,10 +56,10 @@ def md(track_fmu):
     return read_model_description(str(track_fmu))
 
 
-def _track_instance(track_fmu, unzip, md, scenario=None, params=None):
+def _track_instance(track_fmu, unzip, md, scenario=None, params=None, log=None):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier="TrackLayout", instanceName="track")
-    fmu.instantiate()
+    fmu.instantiate(callbacks=None if log is None else log.callbacks)
     fmu.setupExperiment(startTime=0.0)
     if scenario is not None:
         fmu.setString([vr["track.scenario"]], [scenario])
@@ -179,6 +181,84 @@ def test_a_freed_track_fmu_instance_leaves_nothing_to_the_garbage_collector(trac
     fmu = _track_cycle(track_fmu, unzip, md, free=False)
     owners = garbage_modules(fmu.freeInstance)
     assert not [m for m in owners if m.startswith(("tracklayout_fmu_slave", "_tracklayout_fmu_"))]
+
+
+def _stepped_track(track_fmu, unzip, md, s, scenario=None, log=None):
+    """An initialised instance stepped once at position.s = s, and its output value references."""
+    fmu, vr = _track_instance(track_fmu, unzip, md, scenario, log=log)
+    fmu.exitInitializationMode()
+    fmu.setReal([vr["position.s"]], [s])
+    fmu.doStep(0.0, 1e-3)
+    return fmu, vr, [v.valueReference for v in md.modelVariables if v.causality == "output"]
+
+
+def _bits(values):
+    return np.array(values).tobytes()        # bit-identical: -0.0 is not 0.0
+
+
+def test_track_fmu_serialised_state_restores_bit_identically(track_fmu, md, tmp_path):
+    # the status bridge refused every serialised TrackLayout state: pythonfmu's plain JSON
+    # lacked the header it checks ("not a serialised FlatWagon FMU state (no header)")
+    unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
+    a, vr, outs = _stepped_track(track_fmu, unzip, md, 130.25)
+    saved = _bits(a.getReal(outs))
+    assert np.any(np.frombuffer(saved)[8:]), "irregular track: outputs worth comparing"
+    state = a.getFMUstate()
+    data = a.serializeFMUstate(state)
+    assert data.startswith(b"FLATWAGON-STATE ") and unseal(data)["guid"] == md.guid
+    a.setReal([vr["position.s"]], [131.5])
+    a.doStep(1e-3, 1e-3)
+    continued = _bits(a.getReal(outs))
+    # into the same instance, and into one initialised with another scenario (a state holds
+    # the parameters): the outputs of the saved point, then those of the continuation
+    b, _, _ = _stepped_track(track_fmu, unzip, md, 3.0, scenario=IRREGULAR)
+    for fmu in (a, b):
+        restored = fmu.deSerializeFMUstate(data)
+        fmu.setFMUstate(restored)
+        fmu.freeFMUstate(restored)
+        assert _bits(fmu.getReal(outs)) == saved
+        fmu.setReal([vr["position.s"]], [131.5])
+        fmu.doStep(1e-3, 1e-3)
+        assert _bits(fmu.getReal(outs)) == continued
+    a.freeFMUstate(state)
+    for fmu in (a, b):
+        fmu.terminate()
+        fmu.freeInstance()
+
+
+def test_track_fmu_refuses_damaged_and_foreign_states_and_goes_on(track_fmu, wagon_fmu, md, tmp_path):
+    unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
+    wagon_unzip = extract(str(wagon_fmu), unzipdir=str(tmp_path / "w"))
+    wagon_md = read_model_description(wagon_unzip)
+    wagon_vr = {v.name: v.valueReference for v in wagon_md.modelVariables}
+    log = Log()
+    fmu, vr, outs = _stepped_track(track_fmu, unzip, md, 130.25, log=log)
+    wagon = make(wagon_md, wagon_unzip, wagon_vr, log=log)
+    wagon.doStep(0.0, 1e-3)
+    data = fmu.serializeFMUstate(fmu.getFMUstate())
+    wagon_data = wagon.serializeFMUstate(wagon.getFMUstate())
+    fmu.setReal([vr["position.s"]], [12.0])
+    before = _bits(fmu.getReal(outs))
+    for bytes_ in (b"garbage", data[:len(data) // 2], data[:-1] + b"]", b"\0" * 64):
+        refused(lambda: fmu.deSerializeFMUstate(bytes_), log, "fmi2DeSerializeFMUstate refused")
+    good = unseal(data)
+    for bytes_, fragment in ((wagon_data, "not a TrackLayout FMU state of format 2 (format None)"),
+                             (seal({**good, "guid": "{another}"}), "a state of another FMU"),
+                             (seal({**good, "tracklayout_fmu_state": 1}), "format 1"),
+                             (seal({**good, "values": good["values"][:-1]}), "values is not a list of 27 floats"),
+                             (seal({**good, "values": ["0.1"] * 27}), "values is not a list of 27 floats"),
+                             (seal({**good, "extra": 1}), "keys"),
+                             (seal({**good, "initialised": 1}), "initialised = 1 has the wrong type"),
+                             (seal({**good, "scenario": None}), "scenario = None has the wrong type"),
+                             (seal({**good, "scenario": "no_such.toml"}), "track.scenario cannot be used here")):
+        refused(lambda: fmu.setFMUstate(fmu.deSerializeFMUstate(bytes_)), log, "set_fmu_state refused", fragment)
+        assert _bits(fmu.getReal(outs)) == before, fragment      # the instance is unchanged
+    refused(lambda: wagon.setFMUstate(wagon.deSerializeFMUstate(data)), log,
+            "not a FlatWagon FMU state of format 2 (format None)")
+    fmu.doStep(1e-3, 1e-3)
+    for f in (fmu, wagon):
+        f.terminate()
+        f.freeInstance()
 
 
 @pytest.fixture(scope="module")

@@ -36,10 +36,8 @@ import importlib.util
 import json
 import math
 import os
-import re
 import sys
 import traceback
-import zlib
 
 import numpy as np
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
@@ -54,10 +52,7 @@ STATUS_ADDRESS_VR = 0x7FFFFFF0   # get_string of this value reference: address o
 VALUES_ADDRESS_VR = 0x7FFFFFF1   # ... "values kinds flags count": the shared value buffer
 KIND_INPUT, KIND_OUTPUT, KIND_PARAMETER = 1, 2, 3   # kinds[vr] (int8), as status_bridge.c reads them
 READY, INPUTS_SET = 0, 1                            # flags (int32) shared with the bridge
-STATE_VERSION = 2
-# serialised FMU state: this header line, then the state as JSON; the status bridge checks
-# magic, length and CRC-32 before the bytes reach Python (status_bridge.c, STATE_MAGIC)
-STATE_HEADER = re.compile(rb"FLATWAGON-STATE ([0-9a-f]{8}) ([0-9]{1,12})\n")
+STATE_VERSION = 2     # serialised with the framing of slave_support.py (state_to_bytes)
 
 # -- the variable contract (docs/fmu.md) ----------------------------------------------------
 W, I, N = range(1, 5), range(1, 3), range(1, 5)
@@ -128,17 +123,6 @@ def _read_build_info(resources):
             return json.load(f)
     except (OSError, TypeError, ValueError):
         return None
-
-
-def _read_guid(resources):
-    """The GUID in the modelDescription.xml next to `resources` (FMU states carry it), or None."""
-    try:
-        with open(os.path.join(os.path.dirname(os.path.normpath(resources)), "modelDescription.xml"),
-                  "rb") as f:
-            m = re.search(rb'\sguid="([^"]*)"', f.read(4096))
-    except (OSError, TypeError):
-        return None
-    return m.group(1).decode("utf-8", "replace") if m else None
 
 
 def _shape_problem(ref, got, where):
@@ -226,7 +210,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         # alive, and a type is a reference cycle that only the garbage collector frees
         self._status_word = np.zeros(1, np.int32)
         self._info = _read_build_info(self.resources) or {}
-        self._guid = _read_guid(self.resources)
+        self._guid = _support.read_guid(self.resources)
         self.version = self._info.get("version")
         self._pkg = self._sim_mod = None
         self._load_error = None
@@ -564,25 +548,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
             return "the parameter values in the state differ from its parameter fingerprint"
         return _shape_problem(self._sim.get_state(), sim_state, "sim")
 
-    @staticmethod
-    def _fmu_state_to_bytes(state):
-        body = json.dumps(state).encode("utf-8")
-        return b"FLATWAGON-STATE %08x %d\n" % (zlib.crc32(body), len(body)) + body
-
-    @staticmethod
-    def _fmu_state_from_bytes(data):
-        # never raises (pythonfmu would make that fmi2Fatal and drop the instance): what is
-        # wrong travels to _set_fmu_state, which refuses the state with it
-        m = STATE_HEADER.match(data)
-        if not m:
-            return {"refused": "the bytes are not a serialised FlatWagon FMU state (no header)"}
-        body = data[m.end():]
-        if len(body) != int(m.group(2)) or zlib.crc32(body) != int(m.group(1), 16):
-            return {"refused": "the serialised FMU state is damaged (its length or CRC-32 does not match)"}
-        try:
-            return json.loads(body.decode("utf-8"))
-        except Exception as exc:
-            return {"refused": f"the serialised FMU state is not readable ({type(exc).__name__})"}
+    _fmu_state_to_bytes = staticmethod(_support.state_to_bytes)
+    _fmu_state_from_bytes = staticmethod(_support.state_from_bytes)
 
     # -- modelDescription.xml: what pythonfmu leaves out ----------------------------------
     def to_xml(self, model_options=None):

@@ -28,9 +28,18 @@ that its variables refer back to is a reference cycle, left to the garbage colle
 host frees it (dead instances pile up between collections and fragment the heap). Both slaves
 answer every get, set and FMU state call themselves; the accessors are there so that
 pythonfmu does not install its own, which close over the instance.
+
+Both slaves also serialise their FMU states here (`state_to_bytes`, `state_from_bytes`): the
+status bridge refuses, before Python sees them, bytes that do not carry this framing
+(status_bridge.c, STATE_MAGIC), and `read_guid` gives the GUID a state carries so that a
+state of the other FMU (or another build) is refused by its contents.
 """
 import ctypes
+import json
+import os
+import re
 import sys
+import zlib
 
 from pythonfmu import Fmi2Slave
 
@@ -72,3 +81,40 @@ def forget_classes(namespace, module_globals, keep):
     if namespace is not module_globals:
         for name in [n for n, v in namespace.items() if isinstance(v, type) and n != keep]:
             del namespace[name]
+
+
+# serialised FMU state: this header line, then the state as JSON; the status bridge checks
+# magic, length and CRC-32 before the bytes reach Python (status_bridge.c, STATE_MAGIC)
+STATE_HEADER = re.compile(rb"FLATWAGON-STATE ([0-9a-f]{8}) ([0-9]{1,12})\n")
+
+
+def state_to_bytes(state):
+    body = json.dumps(state).encode("utf-8")
+    return b"FLATWAGON-STATE %08x %d\n" % (zlib.crc32(body), len(body)) + body
+
+
+def state_from_bytes(data):
+    """The state in `data`, or {"refused": why}. Never raises (pythonfmu would make that
+    fmi2Fatal and drop the instance): what is wrong travels to the slave's _set_fmu_state,
+    which refuses the state with it."""
+    m = STATE_HEADER.match(data)
+    if not m:
+        return {"refused": "the bytes are not a serialised FlatWagon/TrackLayout FMU state (no header)"}
+    body = data[m.end():]
+    if len(body) != int(m.group(2)) or zlib.crc32(body) != int(m.group(1), 16):
+        return {"refused": "the serialised FMU state is damaged (its length or CRC-32 does not match)"}
+    try:
+        return json.loads(body.decode("utf-8"))
+    except Exception as exc:
+        return {"refused": f"the serialised FMU state is not readable ({type(exc).__name__})"}
+
+
+def read_guid(resources):
+    """The GUID in the modelDescription.xml next to `resources` (FMU states carry it), or None."""
+    try:
+        with open(os.path.join(os.path.dirname(os.path.normpath(resources)), "modelDescription.xml"),
+                  "rb") as f:
+            m = re.search(rb'\sguid="([^"]*)"', f.read(4096))
+    except (OSError, TypeError):
+        return None
+    return m.group(1).decode("utf-8", "replace") if m else None

@@ -510,27 +510,27 @@ static uint32_t stateCrc32(const unsigned char* p, size_t n)
     return ~crc;
 }
 
-/* A serialised state starts with the line "FLATWAGON-STATE <crc32 of the rest, 8 hex> <length
- * of the rest>\n" (flatwagon_fmu_slave.py, _fmu_state_to_bytes). Anything else is refused
+/* A serialised state of either slave starts with the line "FLATWAGON-STATE <crc32 of the rest,
+ * 8 hex> <length of the rest>\n" (slave_support.py, state_to_bytes). Anything else is refused
  * here with fmi2Error before Python sees it (pythonfmu would make a failure there fmi2Fatal);
- * the slave checks the contents when the state is set. */
+ * the slave checks the contents (whose state, which format) when the state is set. */
 #define STATE_MAGIC "FLATWAGON-STATE "
 
 static const char* stateBytesProblem(const fmi2Byte bytes[], size_t size)
 {
     const size_t m = sizeof STATE_MAGIC - 1;
     if (!bytes || size < m + 11 || memcmp(bytes, STATE_MAGIC, m) != 0)
-        return "not a serialised FlatWagon FMU state (no header)";
+        return "not a serialised FlatWagon/TrackLayout FMU state (no header)";
     char head[40];
     size_t n = 0;
     while (m + n < size && n < sizeof head - 1 && bytes[m + n] != '\n') { head[n] = bytes[m + n]; n++; }
     head[n] = '\0';
-    if (m + n >= size || bytes[m + n] != '\n') return "not a serialised FlatWagon FMU state (no header)";
+    if (m + n >= size || bytes[m + n] != '\n') return "not a serialised FlatWagon/TrackLayout FMU state (no header)";
     unsigned long crc = 0;
     unsigned long long length = 0;
     char tail = 0;
     if (n < 10 || sscanf(head, "%8lx %llu%c", &crc, &length, &tail) != 2)
-        return "not a serialised FlatWagon FMU state (bad header)";
+        return "not a serialised FlatWagon/TrackLayout FMU state (bad header)";
     size_t start = m + n + 1;
     if (length != size - start || stateCrc32((const unsigned char*)bytes + start, size - start) != (uint32_t)crc)
         return "the serialised FMU state is damaged (its length or CRC-32 does not match)";

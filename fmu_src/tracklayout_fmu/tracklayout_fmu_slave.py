@@ -5,7 +5,10 @@ Input `position.s` (m): distance travelled by the wagon centre (FlatWagon's outp
 `position.s`). Outputs: the wagon's 24 track inputs (`track.curvature[w]`,
 `track.superelevation[w]`, `track.eta_v[w,j]`, `track.eta_h[w,j]`) at the wheelsets
 s_w = run.start + position.s + x_w, x_w = (l + l1, l - l1, -l + l1, -l - l1) with
-l = `wagon.half_base`, l1 = `bogie.half_wheelbase`. Direct feedthrough, no state.
+l = `wagon.half_base`, l1 = `bogie.half_wheelbase`. Direct feedthrough, no dynamic state:
+an FMU state holds the variables, the parameters and the life cycle, serialised with
+FlatWagon's framing (slave_support.py) and, like FlatWagon's, refused with fmi2Error and the
+reason when damaged or not this FMU's.
 
 Parameters:
 - `track.scenario` (String): a FlatWagon scenario (docs/scenarios.md) as TOML text, or the
@@ -50,6 +53,7 @@ SCENARIO_DIR = "scenarios"
 STATUS_ADDRESS_VR = 0x7FFFFFF0
 DEFAULT_SCENARIO = "scenario.toml"
 DEFAULT_RUN_IN = 20.0      # m, as harness/scenarios/paper_curve.toml
+STATE_VERSION = 2          # 1 had no GUID and was serialised without the bridge's header
 W, J = range(1, 5), ("left", "right")
 OUTPUT_NAMES = ([f"track.curvature[{w}]" for w in W] + [f"track.superelevation[{w}]" for w in W]
                 + [f"track.eta_v[{w}].{j}" for w in W for j in J]
@@ -98,6 +102,7 @@ class TrackLayout(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._status = Fmi2Status.ok
         self._status_word = np.zeros(1, np.int32)   # not ctypes: a new array type (a cycle) per instance
         self._load_error = None
+        self._guid = _support.read_guid(self.resources)
         defaults = (4.5, 0.925)
         try:
             self._info, self._pkg, self._sf = _load(self.resources)
@@ -302,22 +307,65 @@ class TrackLayout(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._begin()
 
     # -- FMU state ------------------------------------------------------------------------
+    # serialised with FlatWagon's framing (slave_support.py): the status bridge of either FMU
+    # refuses bytes without it; the contents say whose state it is
+    _fmu_state_to_bytes = staticmethod(_support.state_to_bytes)
+    _fmu_state_from_bytes = staticmethod(_support.state_from_bytes)
+
     def _get_fmu_state(self):
-        return {"tracklayout_fmu_state": 1, "values": list(self._values), "scenario": self._scenario,
-                "run_in": self._run_in,
+        return {"tracklayout_fmu_state": STATE_VERSION, "guid": self._guid, "values": list(self._values),
+                "scenario": self._scenario, "run_in": self._run_in,
                 "initialised": self._initialised, "failure": self._failure}
 
     def _set_fmu_state(self, state):
         self._begin()
-        if state.get("tracklayout_fmu_state") != 1:
-            self._error("set_fmu_state refused: not a TrackLayout FMU state")
-            return
-        self._values[:] = [float(x) for x in state["values"]]
+        why = self._state_problem(state)
+        if why is None and state["initialised"]:
+            # the state's parameters replace this instance's: its scenario must load here
+            before = self._get_fmu_state()
+            self._restore(state)
+            try:
+                self._parse()
+            except Exception as exc:
+                self._restore(before)
+                why = f"its track.scenario cannot be used here ({exc})"
+        elif why is None:
+            self._restore(state)
+        if why:
+            self._error(f"set_fmu_state refused: {why}; the instance is unchanged")
+
+    def _restore(self, state):
+        self._values[:] = state["values"]      # in place: the accessors hold the list
         self._scenario = state["scenario"]
-        self._run_in = float(state["run_in"])
-        self._initialised = bool(state["initialised"])
+        self._run_in = state["run_in"]
+        self._initialised = state["initialised"]
         self._failure = state["failure"]
         self._stale = True
+
+    def _state_problem(self, state):
+        """Why `state` cannot be restored into this instance (text), or None: everything is
+        checked before anything is used."""
+        if not isinstance(state, dict):
+            return "not a TrackLayout FMU state"
+        if "refused" in state:                           # from state_from_bytes
+            return str(state["refused"])
+        version = state.get("tracklayout_fmu_state")
+        if version != STATE_VERSION:
+            return f"not a TrackLayout FMU state of format {STATE_VERSION} (format {version!r})"
+        keys = set(self._get_fmu_state())
+        if set(state) != keys:
+            return f"the state has the keys {sorted(state)} instead of {sorted(keys)}"
+        if state["guid"] != self._guid:
+            return f"a state of another FMU (GUID {state['guid']!r}; this FMU's is {self._guid!r})"
+        values = state["values"]
+        if not (isinstance(values, list) and len(values) == len(self._values)
+                and all(type(x) is float for x in values)):
+            return f"values is not a list of {len(self._values)} floats"
+        for key, kinds in (("scenario", (str,)), ("run_in", (float,)), ("initialised", (bool,)),
+                           ("failure", (str, type(None)))):
+            if type(state[key]) not in kinds:
+                return f"{key} = {state[key]!r} has the wrong type"
+        return None
 
     def to_xml(self, model_options=None):
         options = {"canHandleVariableCommunicationStepSize": True, "canGetAndSetFMUstate": True,
