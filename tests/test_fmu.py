@@ -64,6 +64,7 @@ class Log:
         from fmpy import calloc, free
         _LOGS.append(self)
         self.messages = []
+        self.names = []          # the instance name of each message, in the same order
         self._logger = fmi2CallbackLoggerTYPE(self._log)
         self.callbacks = fmi2CallbackFunctions()
         self.callbacks.logger = self._logger
@@ -72,6 +73,7 @@ class Log:
 
     def _log(self, env, name, status, category, message):
         self.messages.append((status, message.decode("utf-8", "replace")))
+        self.names.append(name.decode("utf-8", "replace") if name else "")
 
     def text(self, min_status=0):
         return "\n".join(m for s, m in self.messages if s >= min_status)

@@ -279,12 +279,14 @@ def test_range_ends_of_the_stiffest_and_lightest_parameters_have_an_equilibrium(
 
 # -- 6. the bridge's own messages ---------------------------------------------------------
 def test_bridge_messages_reach_the_host_as_text(md, unzipdir, vr):
+    """The bridge's own refusals are formatted and carry the host's instance name."""
     log = Log()
-    fmu = make(md, unzipdir, vr, log=log)
+    fmu = make(md, unzipdir, vr, log=log, name="wagon 7")
     with pytest.raises(FMICallException):
         fmu.getStatus(0)
     text = log.text(fmi2Error)
     assert "fmi2GetStatus is not supported by this FMU" in text and "%s" not in text, text
+    assert log.names[-1] == "wagon 7"
     close(fmu)
 
 

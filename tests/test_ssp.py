@@ -2,7 +2,6 @@
 masters: the project's own (run_ssp), fmpy's simulate_ssp and libcosim, against `flatwagon run`."""
 from __future__ import annotations
 
-import math
 import sys
 import zipfile
 

@@ -52,6 +52,7 @@ typedef struct {
     fmi2CallbackFunctions host;     /* the host's callbacks */
     fmi2CallbackFunctions mine;     /* given to pythonfmu: logger filter, environment = this */
     fmi2Boolean loggingOn;
+    char* name;                     /* the host's instance name, for the bridge's own messages */
     size_t nCategories;
     char** categories;
     volatile int32_t* status;       /* the slave's status word, or NULL */
@@ -382,8 +383,14 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     b->mine.logger = bridgeLogger;
     b->mine.componentEnvironment = b;
     b->loggingOn = loggingOn;
+    b->name = strdup(instanceName ? instanceName : "");
+    if (!b->name) {
+        free(b);
+        return NULL;
+    }
     b->inner = lib.Instantiate(instanceName, fmuType, fmuGUID, fmuResourceLocation, &b->mine, visible, fmi2True);
     if (!b->inner) {
+        free(b->name);
         free(b);
         return NULL;
     }
@@ -405,6 +412,7 @@ void fmi2FreeInstance(fmi2Component c)
     if (!c) return;
     lib.FreeInstance(B->inner);
     freeCategories(B);
+    free(B->name);
     free(B);
 }
 
@@ -541,7 +549,7 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
 {
     const char* why = stateBytesProblem(bytes, size);
     if (why) {
-        forward(&B->host, "FlatWagon", fmi2Error, "logStatusError", "fmi2DeSerializeFMUstate refused: %s", why);
+        forward(&B->host, B->name, fmi2Error, "logStatusError", "fmi2DeSerializeFMUstate refused: %s", why);
         return fmi2Error;
     }
     return lib.DeSerializeFMUstate(B->inner, bytes, size, s);
@@ -555,7 +563,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
 
 static fmi2Status unsupported(fmi2Component c, const char* what)
 {
-    if (c) forward(&B->host, "FlatWagon", fmi2Error, "logStatusError", "%s is not supported by this FMU", what);
+    if (c) forward(&B->host, B->name, fmi2Error, "logStatusError", "%s is not supported by this FMU", what);
     return fmi2Error;
 }
 
