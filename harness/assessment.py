@@ -12,6 +12,7 @@ each against a hand-computed signal.
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -44,20 +45,33 @@ DESIGN_LATERAL = (0.33, 0.44)    # loading rules: lateral force a_p = 0.33 + 0.4
 def lowpass(x, dt: float, fc: float = FILTER_HZ, order: int = 4):
     """Zero-phase Butterworth low-pass at fc (Hz) of a signal sampled every dt (s); the signal
     itself when fc is at or above the Nyquist frequency (nothing to remove)."""
-    from scipy.signal import butter, sosfiltfilt
+    from scipy.signal import sosfiltfilt
     x = np.asarray(x, float)
     nyq = 0.5 / dt
     if fc >= nyq or len(x) < 3 * (2 * order + 1):
         return x.copy()
-    return sosfiltfilt(butter(order, fc / nyq, output="sos"), x)
+    return sosfiltfilt(_butter_sos(order, fc / nyq, "lowpass"), x)
 
 
 def bandpass(x, dt: float, f_lo: float, f_hi: float, order: int = 4):
     """Zero-phase Butterworth band-pass f_lo..f_hi (Hz)."""
-    from scipy.signal import butter, sosfiltfilt
+    from scipy.signal import sosfiltfilt
     nyq = 0.5 / dt
     f_hi = min(f_hi, 0.95 * nyq)
-    return sosfiltfilt(butter(order, [f_lo / nyq, f_hi / nyq], btype="band", output="sos"), np.asarray(x, float))
+    return sosfiltfilt(_butter_sos(order, (f_lo / nyq, f_hi / nyq), "band"), np.asarray(x, float))
+
+
+def _butter_sos(order: int, wn, btype: str):
+    """scipy's Butterworth design as second-order sections (a copy: scipy's filters take a
+    writable array), designed once per (order, band, kind): an assessment filters dozens of
+    signals alike and the design costs more than the filtering."""
+    return _butter_design(order, wn, btype).copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _butter_design(order: int, wn, btype: str):
+    from scipy.signal import butter
+    return butter(order, list(wn) if isinstance(wn, tuple) else wn, btype=btype, output="sos")
 
 
 def sliding(s, x, length: float, step: float, rms: bool = False):
