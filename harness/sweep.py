@@ -10,7 +10,8 @@ kept), `cant` (every canted segment), `seed` (irregularities), `duration`, `dist
 model parameter of flatwagon.TABLE by its dotted name (`cargo.shift_x`, `contact.friction`, ...).
 
 Every run goes to a dask worker process (LocalCluster of processes with one thread each by
-default: the FMU and numba are not thread-safe; or an existing cluster by scheduler address).
+default: the FMU and numba are not thread-safe; or an existing cluster by scheduler address),
+the longest runs first.
 A run that fails (the FMU diverges, a derailment, a parameter out of range, a crashed worker) is
 recorded with its error message in the table and the sweep goes on. The table has one row per
 run: the axis values, status, error, wall time, the summary figures of harness/summary.py
@@ -347,6 +348,20 @@ def run_point(fmu, scenario_data: dict, base_dir: str, point: dict, index: int, 
 
 # -- the sweep ------------------------------------------------------------------------------------
 
+def expected_duration(scenario_data: dict) -> float:
+    """The simulated time (s) a run's scenario dict asks for when its run table says it
+    (duration, or distance at speed_kmh), else 0. The sweep starts the longest runs first, so
+    that no long run is left for the end while the other workers idle."""
+    run = scenario_data.get("run", {})
+    number = (int, float)
+    if isinstance(run.get("duration"), number):
+        return float(run["duration"])
+    distance, speed = run.get("distance"), run.get("speed_kmh")
+    if isinstance(distance, number) and isinstance(speed, number) and speed > 0:
+        return float(distance) / (float(speed) / 3.6)
+    return 0.0
+
+
 def make_client(scheduler: str | None = None, workers: int | None = None):
     """A dask.distributed Client: on `scheduler` when given, else on a new LocalCluster of
     `workers` processes (default: the CPU count) with one thread each."""
@@ -388,7 +403,8 @@ def run_sweep(sweep: Sweep, fmu, out=None, *, scheduler=None, workers=None, clie
     t0 = time.perf_counter()
     try:
         futures = {client.submit(run_point, fmu, d, str(sweep.base_dir), p, i, steady, blob,
-                                 key=f"flatwagon-run-{i}-{os.getpid()}-{t0}", pure=False, retries=0): i
+                                 key=f"flatwagon-run-{i}-{os.getpid()}-{t0}", pure=False, retries=0,
+                                 priority=expected_duration(d)): i
                    for i, (d, p) in enumerate(zip(data, sweep.points))}
         bar = None
         if progress:

@@ -6,8 +6,8 @@ from pathlib import Path
 import pytest
 
 from flatwagon_harness import cli
-from flatwagon_harness.sweep import (SUMMARY_KEYS, SweepError, apply_point, dump_toml, load_sweep, parse_sweep,
-                                     read_table, run_sweep)
+from flatwagon_harness.sweep import (SUMMARY_KEYS, SweepError, apply_point, dump_toml, expected_duration, load_sweep,
+                                     parse_sweep, read_table, run_sweep)
 
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((REPO / "harness" / "sweeps").glob("*.toml"))
@@ -70,6 +70,13 @@ def test_bad_sweep_names_key_value_and_what_is_allowed(data, key, text):
     with pytest.raises(SweepError) as e:
         parse_sweep(data, source="bad.toml")
     assert e.value.key == key and key.split(".")[-1] in str(e.value) and text in str(e.value)
+
+
+def test_expected_duration_orders_the_runs_by_the_time_they_ask_for():
+    assert expected_duration(BASE) == 1.2
+    assert expected_duration({"run": {"distance": 100.0, "speed_kmh": 36.0}}) == pytest.approx(10.0)
+    assert expected_duration({"run": {"distance": 100.0}}) == 0.0           # unknown: no preference
+    assert expected_duration({"run": {"duration": "long"}}) == 0.0          # refused later by the run itself
 
 
 def test_toml_writer_round_trips():
