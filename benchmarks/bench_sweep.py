@@ -5,14 +5,18 @@ through harness/sweep.py on a LocalCluster of W worker processes (default 2), af
 its middle point in this process (warm: FMU unpacked, kernels loaded) for the single-run
 real-time factor. Prints the sweep's wall time, its simulated seconds per worker-second, the
 single run's real-time factor and their ratio, the sweep efficiency (target of issue 10:
->= 0.8; headline study <= 90 s wall on 2 cores). With --write-doc the figures go into
-docs/performance.md (its section of this benchmark, headed by the command).
+>= 0.8; headline study <= 90 s wall on 2 cores). Before and after the sweep it measures what
+the machine gives W processes at once: the throughput of W concurrent copies of a CPU-bound
+Python loop over that of one (W on W idle cores: W), so that the efficiency can be read against
+it (on a shared or SMT machine no sweep can beat that ratio / W). With --write-doc the figures
+go into docs/performance.md (its section of this benchmark, headed by the command).
 
 Run: python benchmarks/bench_sweep.py [path/to/FlatWagon.fmu] [--workers W] [--runs N] [--write-doc]
 (--runs N: every k-th point of the grid, N of them, instead of all 135).
 """
 from __future__ import annotations
 
+import multiprocessing
 import os
 import sys
 import tempfile
@@ -26,12 +30,40 @@ from perfdoc import Lines, take_option, take_write_doc, write_section  # noqa: E
 SECTION = "## Sweep throughput (benchmarks/bench_sweep.py)"
 
 
+def _cpu_loop(barrier, results):
+    barrier.wait()
+    t0 = time.perf_counter()
+    acc = 0
+    for i in range(2_500_000):
+        acc += i * i % 7
+    results.put(time.perf_counter() - t0)
+
+
+def cpu_scaling(processes: int, repeats: int = 3) -> float:
+    """Throughput of `processes` concurrent CPU-bound loops over that of one (best of
+    `repeats`, alternating one and all): `processes` on as many free cores."""
+    ctx = multiprocessing.get_context("spawn")
+    best = {}
+    for _ in range(repeats):
+        for n in (1, processes):
+            barrier, results = ctx.Barrier(n), ctx.Queue()
+            procs = [ctx.Process(target=_cpu_loop, args=(barrier, results)) for _ in range(n)]
+            for proc in procs:
+                proc.start()
+            slowest = max(results.get() for _ in procs)
+            for proc in procs:
+                proc.join()
+            best[n] = min(best.get(n, slowest), slowest)
+    return processes * best[1] / best[processes]
+
+
 def main(argv):
     argv = list(argv)
     write_doc, argv = take_write_doc(argv)
     workers = take_option(argv, "--workers", 2, int)
     runs = take_option(argv, "--runs", None, int)
     fmu = Path(argv[0]) if argv else REPO / "dist" / "FlatWagon.fmu"
+    load_start = os.getloadavg()[0]
     from flatwagon_harness.scenario_file import parse_scenario
     from flatwagon_harness.simulation import run_fmu
     from flatwagon_harness.study import study_sweep
@@ -49,10 +81,12 @@ def main(argv):
     single_wall = time.perf_counter() - t0
     single_rtf = single.time[-1] / single_wall
 
+    scaling_before = cpu_scaling(workers)
     with tempfile.TemporaryDirectory(prefix="bench_sweep_") as out:
         t0 = time.perf_counter()
         rows = run_sweep(sweep, fmu, out=out, workers=workers, progress=False)
         wall = time.perf_counter() - t0
+    scaling = 0.5 * (scaling_before + cpu_scaling(workers))
     ok = [r for r in rows if r["status"] == "ok"]
     simulated = sum(r.get("simulated_time_s") or 0.0 for r in rows)
     in_runs = sum(r.get("wall_time_s") or 0.0 for r in rows)
@@ -61,7 +95,7 @@ def main(argv):
     say, lines = out_lines.say, out_lines.lines
 
     say(f"headline study, {len(rows)} runs ({len(ok)} ok), {workers} workers, {os.cpu_count()} cores, "
-        f"load average {os.getloadavg()[0]:.1f} at the end")
+        f"load average {load_start:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
     say()
     say("| figure | value |")
     say("|---|---|")
@@ -71,6 +105,10 @@ def main(argv):
         f"{single_rtf:.2f} |")
     say(f"| sweep efficiency = the two above | {per_worker / single_rtf:.2f} (target >= 0.8) |")
     say(f"| time inside the runs / worker time | {in_runs / (wall * workers):.2f} |")
+    say(f"| the machine: {workers} concurrent CPU-bound loops / 1, before and after the sweep (mean) | "
+        f"{scaling:.2f} (on {workers} free cores: {workers}) |")
+    say(f"| sweep efficiency / (that / {workers}): against what the machine gives {workers} processes | "
+        f"{per_worker / single_rtf / (scaling / workers):.2f} |")
     if len(rows) == 135:
         say(f"| headline study wall time | {wall:.1f} s (target <= 90 s on 2 cores) |")
     if write_doc:
