@@ -137,8 +137,10 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
 
     progress(t, duration) is called after every output sample. reuse: start from the instance
     an earlier run of this FMU in this process left (fmi2Reset) and leave it for the next."""
+    import ctypes
+
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2ValueReference
 
     fmu = check_fmu(fmu)
     md = _model_description(fmu)
@@ -159,8 +161,7 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
     per_out = int(round(scenario.output_interval / h))
     v, x_w, s0, track = scenario.speed, scenario.wheelset_x, scenario.start, scenario.track
     # every step's inputs in one evaluation: positions s_k = s0 + v·k·h (no drift)
-    inputs = track.fmu_inputs(s0 + v * (h * np.arange(n_steps + 1)), x_w)
-    input_rows = inputs.tolist()
+    inputs = np.ascontiguousarray(track.fmu_inputs(s0 + v * (h * np.arange(n_steps + 1)), x_w), float)
     times, rows = [], []
     error, status_label, k_done = None, None, 0
     unzip = _extracted(fmu)
@@ -188,23 +189,31 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
             if scenario.overrides:
                 names = list(scenario.overrides)
                 slave.setReal([variables[n].valueReference for n in names], [scenario.overrides[n] for n in names])
-            slave.setReal(in_vr, input_rows[0])
+            slave.setReal(in_vr, inputs[0].tolist())
             slave.exitInitializationMode()
         except FMICallException as exc:
             raise RuntimeError(f"the FMU refused to initialise ({STATUS[exc.status] if exc.status < 6 else exc.status})"
                                f": {log.last() or 'no message'}") from None
         times.append(0.0)
         rows.append(slave.getReal(out_vr))
-        set_real, do_step, get_real = slave.setReal, slave.doStep, slave.getReal
+        # the steps call the FMU's C functions (fmpy's setReal and doStep wrappers build ctypes
+        # arrays from lists and check the status in Python at every call: ≈ 5 µs a step); a
+        # step's inputs are read in place from their row of `inputs`
+        set_real, do_step, get_real = slave.dll.fmi2SetReal, slave.dll.fmi2DoStep, slave.getReal
+        component, n_in_vr = slave.component, len(in_vr)
+        c_in_vr = (fmi2ValueReference * n_in_vr)(*in_vr)
+        row_ptr = ctypes.POINTER(fmi2Real)
+        base, row_bytes = inputs.ctypes.data, inputs.strides[0]
         for k in range(n_steps):
             t = k * h
             if k:
-                set_real(in_vr, input_rows[k])
-            try:
-                do_step(t, h)
-            except FMICallException as exc:
-                status_label = STATUS[exc.status] if 0 <= exc.status < len(STATUS) else str(exc.status)
-                if exc.status >= 4:
+                status = set_real(component, c_in_vr, n_in_vr, ctypes.cast(base + k * row_bytes, row_ptr))
+                if status > 1:
+                    raise FMICallException(function="fmi2SetReal", status=status)
+            status = do_step(component, t, h, 1)
+            if status > 1:
+                status_label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
+                if status >= 4:
                     alive = False
                 why = log.last() or "no log message"
                 error = (f"the FMU returned {status_label} in the step from t = {t:.4f} s "
