@@ -8,8 +8,10 @@ single run's real-time factor and their ratio, the sweep efficiency (target of i
 >= 0.8; headline study <= 90 s wall on 2 cores). Before and after the sweep it measures what
 the machine gives W processes at once: the throughput of W concurrent copies of a CPU-bound
 Python loop over that of one (W on W idle cores: W), so that the efficiency can be read against
-it (on a shared or SMT machine no sweep can beat that ratio / W). With --write-doc the figures
-go into docs/performance.md (its section of this benchmark, headed by the command).
+it (on a shared or SMT machine no sweep can beat that ratio / W; with the kernel's autogroup
+scheduling, sched(7), all processes of one session share one session's CPU share, so while
+another session keeps a core busy W workers get no more CPU than one). With --write-doc the
+figures go into docs/performance.md (its section of this benchmark, headed by the command).
 
 Run: python benchmarks/bench_sweep.py [path/to/FlatWagon.fmu] [--workers W] [--runs N] [--write-doc]
 (--runs N: every k-th point of the grid, N of them, instead of all 135).
@@ -55,6 +57,15 @@ def cpu_scaling(processes: int, repeats: int = 3) -> float:
                 proc.join()
             best[n] = min(best.get(n, slowest), slowest)
     return processes * best[1] / best[processes]
+
+
+def autogroup() -> str:
+    """Whether the kernel shares the CPU between sessions rather than between processes."""
+    try:
+        on = Path("/proc/sys/kernel/sched_autogroup_enabled").read_text().strip() == "1"
+    except OSError:
+        return "unknown"
+    return "on: the workers share this session's CPU share" if on else "off"
 
 
 def main(argv):
@@ -109,6 +120,7 @@ def main(argv):
         f"{scaling:.2f} (on {workers} free cores: {workers}) |")
     say(f"| sweep efficiency / (that / {workers}): against what the machine gives {workers} processes | "
         f"{per_worker / single_rtf / (scaling / workers):.2f} |")
+    say(f"| the kernel's autogroup scheduling (/proc/sys/kernel/sched_autogroup_enabled) | {autogroup()} |")
     if len(rows) == 135:
         say(f"| headline study wall time | {wall:.1f} s (target <= 90 s on 2 cores) |")
     if write_doc:
