@@ -617,11 +617,11 @@ N_REPORTED = 12  # element forces the outputs need: securing 1-4, then axle box 
 def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     """All outputs, in the order of simulator.OUTPUT_NAMES, into `out` (SI units).
 
-    aux = (the rows acc_rows of M⁻¹ (the accelerations the outputs need), acc_rows, body a_q
-    row (8), the reported elements' rows of B (12), their E (12×8), E_rate (12×8), k, β,
-    friction element of the row or −1 (12 each), [speed, g, nadal, ℓ], scratch (N_Q + N_Q +
-    24 + 12)); the rows of M⁻¹ and B as (ptr, col, val) of their nonzeros (sparse_rows)."""
-    Mptr, Mcol, Mval, acc_rows, aq_row, Bptr, Bcol, Bval, Es, Ers, ks, cs, fr, sc, scratch = aux
+    aux = (Minv, acc_rows, body a_q row (8), reported-element rows B (12×N_Q), E (12×8),
+    E_rate (12×8), k, β, friction element of the row or −1 (12 each), [speed, g, nadal, ℓ],
+    scratch (N_Q + N_Q + 24 + 12)); only the rows acc_rows of M⁻¹ are used: the accelerations
+    the outputs need."""
+    Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, scratch = aux
     widx, wyaw = mats[17], mats[18]
     n = q.shape[0]
     f = scratch[0:n]
@@ -630,11 +630,14 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     Yl = scratch[2 * n + 8:2 * n + 16]
     Tx = scratch[2 * n + 16:2 * n + 24]
     forces(q, v, c, ev, eh, dev, deh, slip, mats, f)
-    for j in range(acc_rows.shape[0]):
+    # M⁻¹ and the element rows are mostly zeros: skipping them adds the same terms in the same order
+    for r in acc_rows:
         a = 0.0
-        for k in range(int(Mptr[j]), int(Mptr[j + 1])):
-            a += Mval[k] * f[int(Mcol[k])]
-        acc[acc_rows[j]] = a
+        for b in range(n):
+            m = Minv[r, b]
+            if m != 0.0:
+                a += m * f[b]
+        acc[r] = a
     wheel_loads(q, v, acc, c, ev, eh, dev, deh, mats, Q, Yl, Tx)
     speed, g, nadal, half_base = sc[0], sc[1], sc[2], sc[3]
     a_q = 0.0
@@ -651,10 +654,11 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     for e in range(N_REPORTED):
         d = 0.0
         r = 0.0
-        for k in range(int(Bptr[e]), int(Bptr[e + 1])):
-            b = int(Bcol[k])
-            d += Bval[k] * q[b]
-            r += Bval[k] * v[b]
+        for b in range(n):
+            x = Bs[e, b]
+            if x != 0.0:
+                d += x * q[b]
+                r += x * v[b]
         for k in range(c.shape[0]):
             d += Es[e, k] * c[k]
             r += Ers[e, k] * c[k]
@@ -790,45 +794,19 @@ def unpack_work(wb):
     return S, Kc, Cc, info
 
 
-def sparse_rows(A):
-    """The nonzeros of the rows of A (r × N_Q) as one float buffer ptr (r + 1), col, val (r·N_Q
-    each, used from the front): a row's terms in column order, as a dense product adds them."""
-    r, n = A.shape
-    ptr, col, val = np.zeros(r + 1), np.zeros(r * n), np.zeros(r * n)
-    k = 0
-    for i in range(r):
-        for b in range(n):
-            if A[i, b] != 0.0:
-                col[k], val[k] = b, A[i, b]
-                k += 1
-        ptr[i + 1] = k
-    return np.concatenate((ptr, col, val))
-
-
-def _sparse_size(r):
-    return r + 1 + 2 * r * N_Q
-
-
-AUX_SIZE = (_sparse_size(N_ACC_ROWS) + 8 + _sparse_size(N_REPORTED) + N_REPORTED * (8 + 8 + 3) + 4 + 2 * N_Q
-            + 24 + N_REPORTED)
-
-
-@njit(cache=True)
-def _unpack_sparse(ab, o, r):
-    """(ptr, col, val) of sparse_rows of r rows at offset o of ab, and the offset after them."""
-    ptr = ab[o:o + r + 1]
-    o += r + 1
-    return ptr, ab[o:o + r * N_Q], ab[o + r * N_Q:o + 2 * r * N_Q], o + 2 * r * N_Q
+AUX_SIZE = N_Q * N_Q + 8 + N_REPORTED * (N_Q + 8 + 8 + 3) + 4 + 2 * N_Q + 24 + N_REPORTED
 
 
 @njit(cache=True)
 def unpack_aux(ab, acc_rows):
     """The output_vector aux tuple as views of its buffer (layout of simulator.output_aux)."""
     n, m = N_Q, N_REPORTED
-    Mptr, Mcol, Mval, o = _unpack_sparse(ab, 0, N_ACC_ROWS)
+    o = n * n
+    Minv = ab[0:o].reshape((n, n))
     aq_row = ab[o:o + 8]
     o += 8
-    Bptr, Bcol, Bval, o = _unpack_sparse(ab, o, m)
+    Bs = ab[o:o + m * n].reshape((m, n))
+    o += m * n
     Es = ab[o:o + 8 * m].reshape((m, 8))
     Ers = ab[o + 8 * m:o + 16 * m].reshape((m, 8))
     o += 16 * m
@@ -836,7 +814,7 @@ def unpack_aux(ab, acc_rows):
     o += 3 * m
     sc = ab[o:o + 4]
     o += 4
-    return Mptr, Mcol, Mval, acc_rows, aq_row, Bptr, Bcol, Bval, Es, Ers, ks, cs, fr, sc, ab[o:o + 2 * n + 24 + m]
+    return Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, ab[o:o + 2 * n + 24 + m]
 
 
 @njit(cache=True)
@@ -881,46 +859,6 @@ def outputs_packed(q, v, t, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
                   slip, filt, unpack_mats(fb, ib, sp), unpack_aux(ab, acc_rows), out)
 
 
-# -- a simulator's own arrays in one buffer (simulator.Simulator keeps views of it): q, v, slip,
-# filt, inputs, the inputs before them, the time they were set, the outputs, the stepper's work
-# buffer and the outputs' aux buffer; a step from Python then unboxes 6 arrays instead of 16
-
-
-@njit(cache=True)
-def state_size(m):
-    """Length of a simulator's buffer for a model of m friction elements (unpack_state)."""
-    return 2 * N_Q + m + N_FILTER + 81 + N_OUTPUTS + WORK_SIZE + AUX_SIZE
-
-
-@njit(cache=True)
-def unpack_state(buf, m):
-    """(q, v, slip, filt, inputs, previous, t_inputs, out, wb, ab) as views of a simulator's buffer."""
-    if buf.shape[0] != state_size(m):
-        raise ValueError("unpack_state: the buffer's size does not match the model")
-    n = N_Q
-    o = 2 * n + m + N_FILTER
-    q, v, slip, filt = buf[0:n], buf[n:2 * n], buf[2 * n:2 * n + m], buf[2 * n + m:o]
-    inputs, previous, t_inputs = buf[o:o + 40], buf[o + 40:o + 80], buf[o + 80:o + 81]
-    o += 81
-    out = buf[o:o + N_OUTPUTS]
-    o += N_OUTPUTS
-    return q, v, slip, filt, inputs, previous, t_inputs, out, buf[o:o + WORK_SIZE], buf[o + WORK_SIZE:]
-
-
-@njit(cache=True)
-def accept_state_inputs(new, buf, m, t, limits):
-    """accept_inputs into a simulator's buffer."""
-    _, _, _, _, inputs, previous, t_inputs, _, _, _ = unpack_state(buf, m)
-    return accept_inputs(new, inputs, previous, t, t_inputs, limits)
-
-
-@njit(cache=True)
-def step_state(buf, t, t_end, h, reuse, fb, ib, sp, acc_rows):
-    """step_packed on a simulator's buffer."""
-    q, v, slip, filt, inputs, _, _, out, wb, ab = unpack_state(buf, sp[15, 1])
-    return step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, out)
-
-
 @njit(cache=True)
 def publish(out, index, values, lo, flags):
     """The outputs into an FMU's shared value buffer, values[lo + k] = out[index[k]], and
@@ -935,18 +873,19 @@ def publish(out, index, values, lo, flags):
 
 
 @njit(cache=True)
-def shared_step(buf, t, t_end, h, reuse, limits, fb, ib, sp, acc_rows, values, n_in, index, lo, flags):
-    """One FMU communication step of a simulator's buffer on the slave's shared value buffer,
-    in one compiled call: when flags[1] (inputs set) is up, the inputs values[0:n_in] are taken
-    (accept_inputs) and the flag lowered; then step_packed; then, if it succeeded, publish.
-    Returns (t reached, status, detail); STATUS_INPUT (detail: the refused input's index)
-    changes nothing."""
+def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp, wb, ab,
+                acc_rows, out, values, n_in, index, lo, flags):
+    """One FMU communication step on the slave's shared value buffer, in one compiled call:
+    when flags[1] (inputs set) is up, the inputs values[0:n_in] are taken (accept_inputs) and
+    the flag lowered; then step_packed; then, if it succeeded, publish. Returns (t reached,
+    status, detail); STATUS_INPUT (detail: the refused input's index) changes nothing."""
     if flags[1]:
-        bad = accept_state_inputs(values[0:n_in], buf, sp[15, 1], t, limits)
+        bad = accept_inputs(values[0:n_in], inputs, previous, t, t_inputs, limits)
         if bad >= 0:
             return t, STATUS_INPUT, bad
         flags[1] = 0
-    t_reached, status, detail = step_state(buf, t, t_end, h, reuse, fb, ib, sp, acc_rows)
+    t_reached, status, detail = step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab,
+                                            acc_rows, out)
     if status == STATUS_OK:
-        publish(unpack_state(buf, sp[15, 1])[7], index, values, lo, flags)
+        publish(out, index, values, lo, flags)
     return t_reached, status, detail

@@ -33,13 +33,6 @@ class InputError(ValueError):
     """A track input refused (non-finite or beyond its limit): the message names it."""
 
 
-def _buffer_view(name):
-    """The property of the view `name` of a simulator's buffer: assigning copies into it."""
-    def assign(self, value):
-        getattr(self, name)[:] = value
-    return property(lambda self: getattr(self, name), assign)
-
-
 class Simulator:
     """The model stepped in time. Inputs are held in one flat array (TrackInput layout);
     outputs are computed at the end of every `advance` (no direct feedthrough)."""
@@ -48,31 +41,23 @@ class Simulator:
         self.model = params if isinstance(params, WagonModel) else WagonModel(params)
         self.step = self.model.params["solver.step"]
         self.reuse = int(round(self.model.params["solver.jacobian_reuse"]))
-        # every array of the stepper is a view of one buffer (kernels.unpack_state): a step
-        # from Python passes it instead of ten arrays that numba would unbox one by one
-        self._m = int(self.model.packed[2][15, 1])       # friction elements: the length of slip
-        self._buf = np.zeros(kn.state_size(self._m))
-        (self._q, self._v, self._slip, self._filters, self._inputs, self._previous, self._t_inputs, self.out,
-         self._work, self._aux) = kn.unpack_state(self._buf, self._m)
-        aux, self._acc_rows = output_aux(self.model)
-        self._aux[:] = aux
+        self._aux, self._acc_rows = output_aux(self.model)
         self.reset(track)
-
-    q, v, slip, filters, inputs = (_buffer_view(name) for name in ("_q", "_v", "_slip", "_filters", "_inputs"))
 
     # -- state ----------------------------------------------------------------------------
     def reset(self, track: TrackInput | None = None):
         """Time 0 at the equilibrium for `track` (default: straight, perfect track)."""
         self.t = 0.0
-        self.inputs = 0.0
-        self._previous[:] = 0.0
-        self._t_inputs[:] = 0.0
+        self.inputs = np.zeros(40)
+        self._previous = np.zeros(40)
+        self._t_inputs = np.zeros(1)
+        self.out = np.empty(kn.N_OUTPUTS)
         self.set_inputs(track or TrackInput())
         self.q = self.model.equilibrium(self.track)
-        self.v = 0.0
+        self.v = np.zeros(N)
         # friction elements relaxed at the equilibrium; filters settled on it
         self.slip = self.model.friction_deformation(self.q, self.track)
-        self.filters = 0.0
+        self.filters = np.zeros(kn.N_FILTER)
         x = np.empty(3)
         kn.filter_inputs(self.q, self.v, self.inputs[0:8], self.model.mats, x)
         self.filters[2:4] = x[1]
@@ -82,7 +67,7 @@ class Simulator:
     def _new_workspace(self):
         """The stepper's memory: LU of the iteration matrix, contact blocks, [steps since
         renewal, τ] (kernels.unpack_work); info[0] = −1 forces a renewal at the next step."""
-        self._work[:] = 0.0
+        self._work = np.zeros(kn.WORK_SIZE)
         kn.unpack_work(self._work)[3][0] = -1.0
 
     @property
@@ -105,7 +90,7 @@ class Simulator:
         """As set_inputs, from 24 values (curvature[4], superelevation[4], eta_v 4×2, eta_h 4×2; wheelset-major, left then right)
         or 40 (and eta_v_rate, eta_h_rate) in the TrackInput layout."""
         values = np.asarray(values, float)
-        bad = kn.accept_state_inputs(values, self._buf, self._m, self.t, TrackInput.LIMITS)
+        bad = kn.accept_inputs(values, self.inputs, self._previous, self.t, self._t_inputs, TrackInput.LIMITS)
         if bad >= 0:
             raise InputError(self._refusal(values, bad))
 
@@ -120,8 +105,9 @@ class Simulator:
         inputs and outputs stay those of the last good communication point."""
         if not t_end >= self.t:
             raise ValueError(f"t_end = {t_end!r} is before the current time {self.t!r}")
-        self._finish(*kn.step_state(self._buf, self.t, float(t_end), self.step, self.reuse, *self.model.packed,
-                                    self._acc_rows))
+        self._finish(*kn.step_packed(self.q, self.v, self.t, float(t_end), self.step, self.reuse, self.inputs,
+                                     self.slip, self.filters, *self.model.packed, self._work, self._aux,
+                                     self._acc_rows, self.out))
 
     def advance_shared(self, t_end: float, values, n_in: int, index, lo: int, flags):
         """An FMU's communication step on its shared value buffer `values` (float64) in one
@@ -131,8 +117,10 @@ class Simulator:
         input (nothing changed), DivergenceError as advance (values untouched)."""
         if not t_end >= self.t:
             raise ValueError(f"t_end = {t_end!r} is before the current time {self.t!r}")
-        t, status, detail = kn.shared_step(self._buf, self.t, float(t_end), self.step, self.reuse, TrackInput.LIMITS,
-                                           *self.model.packed, self._acc_rows, values, n_in, index, lo, flags)
+        t, status, detail = kn.shared_step(self.q, self.v, self.t, float(t_end), self.step, self.reuse, self.inputs,
+                                           self._previous, self._t_inputs, TrackInput.LIMITS, self.slip,
+                                           self.filters, *self.model.packed, self._work, self._aux, self._acc_rows,
+                                           self.out, values, n_in, index, lo, flags)
         if status == kn.STATUS_INPUT:
             raise InputError(self._refusal(values[0:n_in], detail))
         self._finish(t, status, detail)
@@ -161,8 +149,7 @@ class Simulator:
         return (f"numerical divergence at t = {t:.4f} s: {what} in coordinate "
                 f"{COORDINATE_NAMES[detail]} (step {self.step} s)")
 
-    # state entries: name -> (attribute, dtype); each is copied into its view of the buffer
-    # (ValueError when its length differs)
+    # state entries: name -> (attribute, dtype); every array is restored with its own length
     STATE = {"q": ("q", float), "v": ("v", float), "slip": ("slip", float), "filters": ("filters", float),
              "inputs": ("inputs", float), "previous_inputs": ("_previous", float),
              "work": ("_work", float)}
@@ -177,14 +164,10 @@ class Simulator:
         return state
 
     def set_state(self, state: dict):
-        arrays = {key: np.array(state[key], dtype) for key, (_, dtype) in self.STATE.items()}
-        for key, (attr, _) in self.STATE.items():
-            if arrays[key].shape != getattr(self, attr).shape:
-                raise ValueError(f"state {key!r} has {arrays[key].size} entries instead of {getattr(self, attr).size}")
         self.t = float(state["t"])
-        self._t_inputs[0] = state["t_inputs"]
-        for key, (attr, _) in self.STATE.items():
-            getattr(self, attr)[:] = arrays[key]
+        self._t_inputs = np.array([state["t_inputs"]], float)
+        for key, (attr, dtype) in self.STATE.items():
+            setattr(self, attr, np.array(state[key], dtype))
         self._compute_outputs()
 
     def element_forces(self) -> np.ndarray:
@@ -234,8 +217,7 @@ def output_aux(model: WagonModel):
     # accelerations needed: body lateral, vertical, pitch and yaw (the accelerometers), wheelset
     # vertical and roll (rail inertia in Q)
     acc_rows = np.array([1, 2, 4, 5] + [int(i) for w in model.widx for i in w[1:3]], np.int64)
-    buf = np.concatenate([kn.sparse_rows(model.Minv[acc_rows]), aq_row, kn.sparse_rows(model.B[rows]),
-                          model.E[rows].ravel(),
+    buf = np.concatenate([model.Minv.ravel(), aq_row, model.B[rows].ravel(), model.E[rows].ravel(),
                           (model.E @ model.c_rate)[rows].ravel(), model.k_el[rows], model.c_el[rows],
                           [float(friction.get(r, -1)) for r in rows],
                           [model.speed, p["gravity"], (tb - f) / (1 + f * tb), p["wagon.half_base"]],
