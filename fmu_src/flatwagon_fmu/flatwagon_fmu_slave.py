@@ -499,19 +499,11 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
     def _state_problem(self, state):
         """Why `state` cannot be restored into this instance (text), or None: everything is
         checked before anything is used."""
-        if not isinstance(state, dict):
-            return "not a FlatWagon FMU state"
-        if "refused" in state:                           # from _fmu_state_from_bytes
-            return str(state["refused"])
-        version = state.get("flatwagon_fmu_state")
-        if version != STATE_VERSION:
-            return f"not a FlatWagon FMU state of format {STATE_VERSION} (format {version!r})"
-        keys = {"flatwagon_fmu_state", "guid", "mode", "t0", "values", "inputs_set", "failure",
-                "parameters", "sim"}
-        if set(state) != keys:
-            return f"the state has the keys {sorted(state)} instead of {sorted(keys)}"
-        if state["guid"] != self._guid:
-            return f"a state of another FMU (GUID {state['guid']!r}; this FMU's is {self._guid!r})"
+        keys = ("flatwagon_fmu_state", "guid", "mode", "t0", "values", "inputs_set", "failure",
+                "parameters", "sim")
+        why = _support.envelope_problem(state, "FlatWagon", "flatwagon_fmu_state", STATE_VERSION, keys, self._guid)
+        if why:
+            return why
         mode, sim_state = state["mode"], state["sim"]
         if type(mode) is not int or mode not in (INSTANTIATED, INITIALISING, RUNNING, FAILED_INIT):
             return f"mode = {mode!r} is not a life-cycle mode"

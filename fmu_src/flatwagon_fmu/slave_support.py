@@ -109,6 +109,24 @@ def state_from_bytes(data):
         return {"refused": f"the serialised FMU state is not readable ({type(exc).__name__})"}
 
 
+def envelope_problem(state, fmu, version_key, version, keys, guid):
+    """Why `state` is not a state of the `fmu` kind in format `version` (under `version_key`),
+    with exactly `keys`, of the FMU with `guid` (text), or None: the checks both slaves make
+    before they look at their own contents."""
+    if not isinstance(state, dict):
+        return f"not a {fmu} FMU state"
+    if "refused" in state:                           # from state_from_bytes
+        return str(state["refused"])
+    found = state.get(version_key)
+    if found != version:
+        return f"not a {fmu} FMU state of format {version} (format {found!r})"
+    if set(state) != set(keys):
+        return f"the state has the keys {sorted(state)} instead of {sorted(keys)}"
+    if state["guid"] != guid:
+        return f"a state of another FMU (GUID {state['guid']!r}; this FMU's is {guid!r})"
+    return None
+
+
 def read_guid(resources):
     """The GUID in the modelDescription.xml next to `resources` (FMU states carry it), or None."""
     try:

@@ -345,18 +345,10 @@ class TrackLayout(Fmi2Slave, metaclass=_support.DefinedOnce):
     def _state_problem(self, state):
         """Why `state` cannot be restored into this instance (text), or None: everything is
         checked before anything is used."""
-        if not isinstance(state, dict):
-            return "not a TrackLayout FMU state"
-        if "refused" in state:                           # from state_from_bytes
-            return str(state["refused"])
-        version = state.get("tracklayout_fmu_state")
-        if version != STATE_VERSION:
-            return f"not a TrackLayout FMU state of format {STATE_VERSION} (format {version!r})"
-        keys = set(self._get_fmu_state())
-        if set(state) != keys:
-            return f"the state has the keys {sorted(state)} instead of {sorted(keys)}"
-        if state["guid"] != self._guid:
-            return f"a state of another FMU (GUID {state['guid']!r}; this FMU's is {self._guid!r})"
+        why = _support.envelope_problem(state, "TrackLayout", "tracklayout_fmu_state", STATE_VERSION,
+                                        self._get_fmu_state(), self._guid)
+        if why:
+            return why
         values = state["values"]
         if not (isinstance(values, list) and len(values) == len(self._values)
                 and all(type(x) is float for x in values)):
