@@ -45,6 +45,8 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+from leaks import garbage_owners  # noqa: E402
 from perfdoc import Lines, write_section  # noqa: E402
 
 WARMUP = 10
@@ -95,17 +97,7 @@ def cycle(md, unzip):
 
 def leftovers(md, unzip, host_modules) -> tuple[int, int]:
     """(objects, of which the FMU's) that one freed instance leaves to the garbage collector."""
-    gc.collect()
-    gc.disable()
-    gc.set_debug(gc.DEBUG_SAVEALL)           # the unreachable objects kept in gc.garbage
-    try:
-        cycle(md, unzip)
-        gc.collect()
-        owners = [getattr(o, "__module__", None) or type(o).__module__ for o in gc.garbage]
-    finally:
-        gc.set_debug(0)
-        gc.garbage.clear()
-        gc.enable()
+    owners = garbage_owners(lambda: cycle(md, unzip))
     fmu = [m for m in owners if isinstance(m, str) and m.split(".")[0] not in host_modules]
     return len(owners), len(fmu)
 
@@ -165,7 +157,7 @@ def main(argv=None):
         + f"; {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
     say()
     say(f"- once per process (trimmed RSS): the first cycle {(first['trimmed'] - before['trimmed']) / 1024:+.1f} MiB "
-        f"(the modules, and FlatWagon's compiled kernels, that the first instance loads into the host), "
+        f"(the modules and the model that the first instance loads into the host), "
         f"warm-up cycles 2-{WARMUP} "
         f"{(start['trimmed'] - first['trimmed']) / 1024:+.2f} MiB")
     say(f"- RSS as it is: {per_cycle('rss')}")
