@@ -1,4 +1,4 @@
-"""Where one 1 ms communication step goes: model, integrator, Python, FMI glue.
+"""Where one 1 ms communication step goes: model, integrator, FMI glue (and the Python API's cost).
 
 The native loop of bench_fmu.py (straight track, ORE B176 low irregularities, 80 km/h, the
 default solver.step) is run once to count the Jacobian renewals; then every kernel a step
@@ -11,10 +11,11 @@ repetitions), at a state of that run, and multiplied by how often a step calls i
                 renewal), output_vector (1 per communication step)
     integrator  the rest of ros2_advance: assemble + LU factorisation (per renewal), the
                 LU solves, the stiffness/mass products and vector updates
-    Python      Simulator.set_input_values + advance + output_vector minus the compiled
-                step (argument unboxing, Python code)
-    FMI glue    fmpy FMU2Slave (24 inputs set, doStep, 3 outputs read) minus the native loop:
-                fmpy, the status bridge, pythonfmu, the slave's do_step
+    FMI glue    fmpy FMU2Slave (24 inputs set, doStep, 3 outputs read) minus the compiled
+                loop: fmpy's ctypes calls and the status bridge, which answers the gets and
+                sets and calls the model's compiled communication step itself (no Python)
+    Python API  (not on the FMU's path) Simulator.set_input_values + advance + output_vector
+                minus the compiled loop (argument unboxing, Python code)
 
 The compiled, native and fmpy loops run in interleaved chunks (bench_fmu.interleaved: the
 best chunk of each counts), so that other load on the machine distorts their differences less.
@@ -212,10 +213,13 @@ def main(argv):
         f"{solve:.2f} × {2 * sub}, K/M products {matvec:.2f} × {2 * sub}, vector updates {vector:.2f} × {sub} |")
     say(f"| compiled step, not attributed | {compiled_rest:.1f} | the compiled loop ({compiled_us:.1f} µs) "
         "minus the parts above (call and cache effects) |")
-    say(f"| Python (Simulator) | {native_us - compiled_us:.1f} | native loop {native_us:.1f} µs minus the "
-        "compiled loop |")
-    say(f"| FMI glue | {fmpy_us - native_us:.1f} | fmpy loop {fmpy_us:.1f} µs minus the native loop |")
+    say(f"| FMI glue | {fmpy_us - compiled_us:.1f} | fmpy loop minus the compiled loop (fmpy, the status "
+        "bridge; no Python in the FMU) |")
     say(f"| total (fmpy loop) | {fmpy_us:.1f} | real-time factor {1e3 * h_comm * 1e3 / fmpy_us:.1f} |")
+    say()
+    say(f"Not on the FMU's path: the Python API's native loop (Simulator.set_input_values + advance + "
+        f"output_vector) takes {native_us:.1f} µs, {native_us - compiled_us:.1f} µs of Python over the "
+        "compiled loop.")
     if write_doc:
         command = "python benchmarks/profile_step.py" + (f" --duration {duration:g}" if duration != 10.0 else "")
         write_section(SECTION, command, lines)

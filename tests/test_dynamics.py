@@ -4,7 +4,8 @@ import pytest
 
 from flatwagon import Parameters, TrackInput
 from flatwagon.scenario import run
-from flatwagon.simulator import DivergenceError, Simulator
+from flatwagon import kernels as kn
+from flatwagon.simulator import DivergenceError, InputError, SharedStep, Simulator
 from flatwagon.track import Irregularities, Track, TrackLayout
 
 ENTRY = TrackLayout([("tangent", 5.0), ("transition", 25.0, 400.0, 0.1), ("curve", 200.0, 400.0, 0.1)])
@@ -108,3 +109,91 @@ def test_bad_inputs_are_refused_with_their_name(name, value):
     kwargs[name] = arr
     with pytest.raises(ValueError, match=f"track input {name}"):
         sim.set_inputs(TrackInput(**kwargs))
+
+
+def _shared(sim, t0=0.0):
+    """A SharedStep on `sim` with a value buffer laid out as the FMU's: 24 inputs, then the outputs."""
+    values = np.zeros(24 + kn.N_OUTPUTS)
+    flags = np.zeros(4, np.int32)
+    step = SharedStep(sim, values, 24, np.arange(kn.N_OUTPUTS), 24, flags, np.zeros(kn.TABLE_SIZE, np.int64),
+                      t0, sim.model.params["solver.max_communication_step"])
+    return step, values, flags
+
+
+def _set(values, flags, row):
+    values[0:24] = row
+    flags[1] = 1
+
+
+def test_shared_step_is_the_python_api_step_and_refuses_what_it_must_without_changing_anything():
+    """The FMU's compiled communication step (SharedStep, as the status bridge calls it from C)
+    against Simulator.set_input_values + advance: bit-identical outputs and state; its refusals
+    (host time, step, input) and a divergence leave the state, and the inputs, as they were."""
+    p = Parameters({"cargo.shift_y": 0.1, "speed": 50.0})
+    h = 1e-3
+    want, got = Simulator(p), Simulator(p)
+    step, values, flags = _shared(got)
+    rng = np.random.default_rng(3)
+    f, phase = rng.uniform(1, 8, 16), rng.uniform(0, 2 * np.pi, 16)
+    for k in range(40):
+        row = np.concatenate([np.zeros(8), 1e-3 * np.sin(2 * np.pi * f * k * h + phase)])
+        want.set_input_values(row)
+        want.advance(k * h + h)
+        _set(values, flags, row)
+        step.take(k * h, h)
+        assert step.outcome() is None and flags[1] == 0 and flags[0] == 1
+        np.testing.assert_array_equal(values[24:], want.output_vector())
+    assert got.get_state() == want.get_state()
+
+    state, t = got.get_state(), got.t
+    for when, span, why in [(np.nan, h, kn.REFUSE_TIME), (t, -h, kn.REFUSE_STEP), (t, np.inf, kn.REFUSE_STEP),
+                            (t, 1e3, kn.REFUSE_LONG), (t + 1e-6, h, kn.REFUSE_ELSEWHERE)]:
+        step.take(when, span)
+        assert step.outcome() == why
+        assert got.get_state() == state
+    _set(values, flags, np.concatenate([[0.5], np.zeros(23)]))       # 2 m radius
+    step.take(t, h)
+    with pytest.raises(InputError, match="curvature"):
+        step.outcome()
+    assert got.get_state() == state and flags[1] == 1
+
+    _set(values, flags, np.concatenate([[1 / 150.0] * 4, row[4:]]))     # the derailing curve above
+    with pytest.raises(DivergenceError) as err:
+        for k in range(40, 4000):
+            step.take(k * h, h)
+            step.outcome()
+    assert k > 50 and f"t = {err.value.time:.4f} s" in str(err.value)
+    assert np.all(np.isfinite(got.q)) and np.all(got.inputs[0:4] == 1 / 150.0)   # last good state, its inputs
+
+
+def test_shared_step_keeps_the_host_time_arithmetic():
+    """From a host time t0 + t the model reaches exactly (t0 + t − t0) + h, the host's own sum
+    (no drift between the host's time and the FMU's), and a zero step within the tolerance
+    before the model's time leaves it there."""
+    sim = Simulator(Parameters())
+    t0 = 1234.5678
+    step, _, _ = _shared(sim, t0)
+    t_host = t0
+    for _ in range(7):
+        step.take(t_host, 0.1)
+        assert step.outcome() is None
+        assert sim.t == (t_host - t0) + 0.1
+        t_host += 0.1
+    before = sim.t
+    step.take(t0 + before - 1e-12, 0.0)
+    assert step.outcome() is None and sim.t == before
+
+
+def test_a_diverged_advance_keeps_the_inputs_of_the_last_good_point():
+    """Inputs set before the failing advance go back; inputs held over many good steps stay."""
+    sim = Simulator(Parameters({"speed": 50.0}))
+    sim.set_inputs(TrackInput(curvature=[1 / 150.0] * 4))
+    sim.advance(0.01)
+    with pytest.raises(DivergenceError):
+        sim.advance(3.0)
+    assert np.all(sim.inputs[0:4] == 1 / 150.0)
+    sim = Simulator(Parameters({"speed": 50.0}))
+    sim.set_inputs(TrackInput(curvature=[1 / 150.0] * 4))
+    with pytest.raises(DivergenceError):
+        sim.advance(3.0)
+    assert np.all(sim.inputs[0:4] == 0.0)

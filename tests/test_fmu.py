@@ -19,7 +19,8 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Discard, fmi2Error)
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Discard, fmi2Error,
+                       fmi2LastSuccessfulTime)
 
 from flatwagon import TABLE, Parameters, TrackInput
 from flatwagon.simulator import OUTPUT_NAMES, Simulator
@@ -236,6 +237,50 @@ def test_fmu_equals_native_simulator(md, unzipdir, vr):
     assert np.ptp(got[:, OUTPUT_NAMES.index("wheel.Q[1].left")]) > 1e3      # the inputs did something
 
 
+def _python_slave(instance_name):
+    """The Python slave object behind an fmpy instance in this process (found by its name)."""
+    import gc
+    found = [o for o in gc.get_objects() if type(o).__name__ == "FlatWagon" and hasattr(o, "_stepper")
+             and getattr(o, "instance_name", None) == instance_name]
+    assert len(found) == 1
+    return found[0]
+
+
+def test_the_bridge_takes_communication_steps_without_python(md, unzipdir, vr):
+    """While the run can go on the status bridge calls the model's compiled step itself: the
+    slave's do_step is not called; a step the compiled code refuses goes to Python once, which
+    reports it (without stepping again) and leaves the FMU where it was."""
+    log = Log()
+    eta = irregularities(20)
+    fmu = make(md, unzipdir, vr, inputs=dict(zip(ETA, eta[0])), name="bypass", log=log)
+    slave = _python_slave("bypass")
+    calls = []
+    python_step = slave.do_step
+    slave.do_step = lambda t, h: calls.append(t) or python_step(t, h)
+    try:
+        run_fmu(fmu, vr, eta, 10)
+        assert calls == []
+        time_vr = [vr["position.s"]]
+        before = fmu.getReal(time_vr)
+        with pytest.raises(FMICallException):
+            fmu.doStep(0.5, H)                       # not where the FMU is
+        assert calls == [0.5] and fmu.getReal(time_vr) == before
+        assert "not at t = 0.5 s" in log.text(fmi2Error)
+        got = run_fmu(fmu, vr, eta, 10, start=10)    # goes on in C from where it was
+        assert calls == [0.5] and got[-1][OUTPUT_NAMES.index("position.s")] > before[0]
+    finally:
+        del slave.do_step
+        close(fmu)
+
+
+def test_last_successful_time_after_steps_taken_in_c(md, unzipdir, vr):
+    fmu = make(md, unzipdir, vr, name="lasttime")
+    for k in range(3):
+        fmu.doStep(k * H, H)
+    assert fmu.getRealStatus(fmi2LastSuccessfulTime) == 2 * H + H
+    close(fmu)
+
+
 def test_outputs_available_after_initialisation(md, unzipdir, vr):
     fmu = make(md, unzipdir, vr, {"cargo.shift_y": 0.1})
     got = fmu.getReal([vr[n] for n in OUTPUT_NAMES])
@@ -427,7 +472,8 @@ fmu.freeInstance()
 print(json.dumps({"q": q, "unzip": str(unzip),
                   "file": sys.modules[info["package"]].__file__,
                   "misses": sum(sum(s.cache_misses.values()) for s in stats.values()),
-                  "hits": sum(sum(s.cache_hits.values()) for s in stats.values())}))
+                  "hits": sum(sum(s.cache_hits.values()) for s in stats.values()),
+                  "step_hits": kernels.communication_step_c.cache_hits}))
 """
 
 
@@ -437,6 +483,7 @@ def test_fresh_extraction_compiles_nothing_and_runs_its_own_code(fmu_path):
     r = json.loads(proc.stdout.strip().splitlines()[-1])
     assert r["file"].startswith(r["unzip"])                  # the FMU's model, not the host's
     assert r["misses"] == 0 and r["hits"] > 0                # nothing compiled at start-up
+    assert r["step_hits"] == 1                               # the compiled step the bridge calls, too
     sim = Simulator(Parameters({"cargo.shift_y": 0.1}))
     sim.advance(1e-3)
     assert r["q"] == sim.outputs()["wheel.Q[1].left"]

@@ -24,7 +24,9 @@ vertical and lateral irregularities ev, eh (m) with their time rates dev, deh (m
 import math
 
 import numpy as np
-from numba import njit
+from numba import carray, cfunc, njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 CP_MU0, CP_DELTA, CP_ALPHA1, CP_B2, CP_R, CP_V, CP_KZ, CP_CZ, CP_FFR, CP_CREEP, CP_APZ, CP_CLIMB = range(12)
 # body on the bolsters in roll (bolster_roll_contact): side-bearer gap, stiffness, half spacing,
@@ -36,6 +38,11 @@ ROLL_BODY, ROLL_BOLSTER = 3, 42   # topology.ROLL, topology.bolster_roll(0)
 
 STATUS_OK, STATUS_NONFINITE, STATUS_CLIMB, STATUS_BLOWUP, STATUS_LIFT = 0, 1, 2, 3, 4
 STATUS_INPUT = 5  # shared_step: an input refused (detail: its index in the 40-value layout)
+STATUS_REFUSED = 6  # communication_step: the step itself refused (detail: one of REFUSE_*)
+STATUS_UNFINISHED = 7  # communication_step_c: no result (an exception in compiled code)
+# why communication_step refuses a step: the host's time is not finite, the step is not a
+# finite number >= 0, it is longer than the maximum, the host's time is not the FMU's
+REFUSE_TIME, REFUSE_STEP, REFUSE_LONG, REFUSE_ELSEWHERE = range(4)
 BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get near it
 
 
@@ -889,3 +896,100 @@ def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, sl
     if status == STATUS_OK:
         publish(out, index, values, lo, flags)
     return t_reached, status, detail
+
+
+# -- the FMU's communication step, callable from C ----------------------------------------
+# communication_step_c takes the address of a table of (address, size) pairs of the arrays
+# of communication_step, in this order and with these dtypes (fill_table writes it), so that
+# the FMU's C layer (status_bridge.c) steps without calling Python.
+CTL_T0, CTL_MAX_STEP, CTL_STEP, CTL_REUSE, CTL_N_IN, CTL_LO, CTL_STATUS, CTL_DETAIL, CTL_TIME = range(9)
+N_CTL = 9
+TABLE_DTYPES = (np.float64, np.float64, np.float64, np.float64, np.float64, np.float64, np.float64,
+                np.float64, np.float64, np.float64, np.float64, np.int64, np.int64, np.float64, np.float64,
+                np.int64, np.float64, np.float64, np.int64, np.int32)
+TABLE_SIZE = 2 * len(TABLE_DTYPES)
+
+
+@njit(cache=True)
+def communication_step(current_time, h, ctl, clock, q, v, inputs, previous, t_inputs, limits, slip, filt, fb,
+                       ib, sp, wb, ab, acc_rows, out, values, index, flags):
+    """One FMU communication step from the host's time current_time (s) over h (s), on the
+    slave's shared value buffer: the step refused (nothing changed) when current_time is not
+    finite, h is not a finite number >= 0 or above ctl[CTL_MAX_STEP], or current_time − t0
+    (ctl[CTL_T0]: the host's time of model time 0) differs from the model's time clock[0]
+    by more than 1e-9·max(1, |t|); else shared_step to t + h (the host's time arithmetic:
+    the model's time becomes exactly t + h) with the solver step and Jacobian reuse of ctl.
+    When the step fails, inputs it took are put back (the kernel put the state back): the
+    FMU stays at its last good communication point, with the inputs held there.
+    Writes status, detail and the time reached into ctl and returns the status."""
+    status, detail, t_reached = STATUS_REFUSED, 0, clock[0]
+    t = current_time - ctl[CTL_T0]
+    if not math.isfinite(current_time):
+        detail = REFUSE_TIME
+    elif not (math.isfinite(h) and h >= 0.0):
+        detail = REFUSE_STEP
+    elif h > ctl[CTL_MAX_STEP]:
+        detail = REFUSE_LONG
+    elif abs(t - clock[0]) > 1e-9 * max(1.0, abs(t)):
+        detail = REFUSE_ELSEWHERE
+    else:
+        taken = flags[1] != 0
+        # within the tolerance a zero step may end before the model's time: it then stays
+        t_reached, status, detail = shared_step(q, v, clock[0], max(t + h, clock[0]), ctl[CTL_STEP],
+                                                int(ctl[CTL_REUSE]), inputs, previous, t_inputs, limits, slip,
+                                                filt, fb, ib, sp, wb, ab, acc_rows, out, values,
+                                                int(ctl[CTL_N_IN]), index, int(ctl[CTL_LO]), flags)
+        if status == STATUS_OK:
+            clock[0] = t_reached
+        elif status != STATUS_INPUT and taken:
+            inputs[:] = previous
+    ctl[CTL_STATUS], ctl[CTL_DETAIL], ctl[CTL_TIME] = status, detail, t_reached
+    return status
+
+
+@intrinsic
+def _address(typingctx, value):
+    """An integer as a void pointer (an address fill_table wrote)."""
+    if not isinstance(value, types.Integer):
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], cgutils.voidptr_t)
+    return types.voidptr(value), codegen
+
+
+@njit(cache=True)
+def _entry(table, k, dtype):
+    return carray(_address(table[2 * k]), (table[2 * k + 1],), dtype)
+
+
+@cfunc(types.int32(types.float64, types.float64, types.voidptr), cache=True)
+def communication_step_c(current_time, h, table_address):
+    """communication_step on the arrays of a table (fill_table); 1 when the step was taken,
+    else 0 (the outcome is in ctl; STATUS_UNFINISHED there if the compiled code raised, which
+    numba reports on stderr). The C signature: int32_t (double, double, void*)."""
+    t = carray(table_address, (TABLE_SIZE,), np.int64)
+    f, i = np.float64, np.int64
+    ctl = _entry(t, 0, f)
+    ctl[CTL_STATUS] = STATUS_UNFINISHED
+    sp = _entry(t, 12, i)
+    status = communication_step(current_time, h, ctl, _entry(t, 1, f), _entry(t, 2, f), _entry(t, 3, f),
+                                _entry(t, 4, f), _entry(t, 5, f), _entry(t, 6, f), _entry(t, 7, f),
+                                _entry(t, 8, f), _entry(t, 9, f), _entry(t, 10, f), _entry(t, 11, i),
+                                sp.reshape((sp.shape[0] // 4, 4)), _entry(t, 13, f), _entry(t, 14, f),
+                                _entry(t, 15, i), _entry(t, 16, f), _entry(t, 17, f), _entry(t, 18, i),
+                                _entry(t, 19, np.int32))
+    return 1 if status == STATUS_OK else 0
+
+
+def fill_table(table, arrays):
+    """Write the (address, size) table of `arrays` (communication_step's arrays from ctl on, in
+    its order) into the int64 array `table` of TABLE_SIZE; TypeError unless each is a
+    C-contiguous array of the dtype TABLE_DTYPES gives (the compiled step trusts the table).
+    The caller keeps the arrays alive as long as the table is used."""
+    if len(arrays) != len(TABLE_DTYPES) or table.dtype != np.int64 or table.shape != (TABLE_SIZE,):
+        raise TypeError("fill_table: wrong number of arrays or table")
+    for k, (a, dtype) in enumerate(zip(arrays, TABLE_DTYPES)):
+        if not (isinstance(a, np.ndarray) and a.dtype == dtype and a.flags.c_contiguous):
+            raise TypeError(f"fill_table: array {k} is not a C-contiguous {np.dtype(dtype)} array")
+        table[2 * k], table[2 * k + 1] = a.ctypes.data, a.size

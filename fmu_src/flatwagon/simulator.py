@@ -45,14 +45,24 @@ class Simulator:
         self.reset(track)
 
     # -- state ----------------------------------------------------------------------------
+    @property
+    def t(self) -> float:
+        """The model's time (s); kept in an array that a SharedStep's compiled step advances."""
+        return float(self._clock[0])
+
+    @t.setter
+    def t(self, t: float):
+        self._clock[0] = t
+
     def reset(self, track: TrackInput | None = None):
         """Time 0 at the equilibrium for `track` (default: straight, perfect track)."""
-        self.t = 0.0
+        self._clock = np.zeros(1)
         self.inputs = np.zeros(40)
         self._previous = np.zeros(40)
         self._t_inputs = np.zeros(1)
         self.out = np.empty(kn.N_OUTPUTS)
         self.set_inputs(track or TrackInput())
+        self._inputs_new = False     # inputs set since the last communication point
         self.q = self.model.equilibrium(self.track)
         self.v = np.zeros(N)
         # friction elements relaxed at the equilibrium; filters settled on it
@@ -93,6 +103,7 @@ class Simulator:
         bad = kn.accept_inputs(values, self.inputs, self._previous, self.t, self._t_inputs, TrackInput.LIMITS)
         if bad >= 0:
             raise InputError(self._refusal(values, bad))
+        self._inputs_new = True
 
     def _refusal(self, values, bad):
         """The message for input `bad` (index in the 40-value layout) of `values` refused."""
@@ -109,32 +120,19 @@ class Simulator:
                                      self.slip, self.filters, *self.model.packed, self._work, self._aux,
                                      self._acc_rows, self.out))
 
-    def advance_shared(self, t_end: float, values, n_in: int, index, lo: int, flags):
-        """An FMU's communication step on its shared value buffer `values` (float64) in one
-        compiled call: when flags[1] (int32) is set, first the inputs values[0:n_in] as
-        set_input_values (then flags[1] = 0); then advance(t_end); then output index[k] into
-        values[lo + k], and flags[0] = whether they are all finite. InputError for a refused
-        input (nothing changed), DivergenceError as advance (values untouched)."""
-        if not t_end >= self.t:
-            raise ValueError(f"t_end = {t_end!r} is before the current time {self.t!r}")
-        t, status, detail = kn.shared_step(self.q, self.v, self.t, float(t_end), self.step, self.reuse, self.inputs,
-                                           self._previous, self._t_inputs, TrackInput.LIMITS, self.slip,
-                                           self.filters, *self.model.packed, self._work, self._aux, self._acc_rows,
-                                           self.out, values, n_in, index, lo, flags)
-        if status == kn.STATUS_INPUT:
-            raise InputError(self._refusal(values[0:n_in], detail))
-        self._finish(t, status, detail)
-
     def publish(self, values, index, lo: int, flags):
-        """The outputs now into a shared value buffer, as advance_shared does after its step."""
+        """The outputs now into a shared value buffer, as a SharedStep does after its step."""
         kn.publish(self.out, index, values, lo, flags)
 
     def _finish(self, t, status, detail):
-        # the kernel put the state back on a failure; the inputs go back here
+        # the kernel put the state back on a failure; inputs set since the last good point go back here
         if status != kn.STATUS_OK:
-            self.inputs[:] = self._previous
+            if self._inputs_new:
+                self.inputs[:] = self._previous
+                self._inputs_new = False
             raise DivergenceError(self._diagnose(status, detail, t), t)
         self.t = t
+        self._inputs_new = False
 
     def _diagnose(self, status, detail, t):
         if status in (kn.STATUS_CLIMB, kn.STATUS_LIFT):
@@ -149,7 +147,7 @@ class Simulator:
         return (f"numerical divergence at t = {t:.4f} s: {what} in coordinate "
                 f"{COORDINATE_NAMES[detail]} (step {self.step} s)")
 
-    # state entries: name -> (attribute, dtype); every array is restored with its own length
+    # state entries: name -> (attribute, dtype)
     STATE = {"q": ("q", float), "v": ("v", float), "slip": ("slip", float), "filters": ("filters", float),
              "inputs": ("inputs", float), "previous_inputs": ("_previous", float),
              "work": ("_work", float)}
@@ -164,10 +162,18 @@ class Simulator:
         return state
 
     def set_state(self, state: dict):
+        """Restore a get_state; the arrays are overwritten in place (a SharedStep holds their
+        addresses), ValueError if one has another length."""
+        arrays = {key: np.array(state[key], dtype) for key, (_, dtype) in self.STATE.items()}
+        for key, a in arrays.items():
+            if a.shape != getattr(self, self.STATE[key][0]).shape:
+                raise ValueError(f"state entry {key} has {a.size} values instead of "
+                                 f"{getattr(self, self.STATE[key][0]).size}")
         self.t = float(state["t"])
-        self._t_inputs = np.array([state["t_inputs"]], float)
-        for key, (attr, dtype) in self.STATE.items():
-            setattr(self, attr, np.array(state[key], dtype))
+        self._t_inputs[0] = float(state["t_inputs"])
+        for key, a in arrays.items():
+            getattr(self, self.STATE[key][0])[:] = a
+        self._inputs_new = False
         self._compute_outputs()
 
     def element_forces(self) -> np.ndarray:
@@ -187,6 +193,50 @@ class Simulator:
     def outputs(self) -> dict[str, float]:
         """The outputs named as in docs/fmu.md (SI units)."""
         return dict(zip(OUTPUT_NAMES, self.out.tolist()))
+
+
+class SharedStep:
+    """An FMU's communication steps on its shared value buffer, each one compiled call that
+    C makes without Python (kernels.communication_step_c at `address`, with the table's
+    address as its third argument) or Python makes through ctypes (`take`): the inputs
+    values[0:n_in] taken when flags[1] is up (then lowered), the step, and the outputs
+    index[k] published into values[lo + k] with flags[0] = whether they are all finite.
+    `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps the
+    arrays it names alive. `t0` (s) is the host's time of model time 0, `max_step` (s) the
+    longest communication step taken."""
+
+    address = kn.communication_step_c.address
+
+    def __init__(self, sim: Simulator, values, n_in: int, index, lo: int, flags, table, t0: float,
+                 max_step: float):
+        self.sim, self.values, self.n_in = sim, values, n_in
+        self.ctl = np.array([t0, max_step, sim.step, sim.reuse, n_in, lo, kn.STATUS_OK, 0, sim.t], float)
+        self._index = np.ascontiguousarray(index, np.int64)
+        self._arrays = (self.ctl, sim._clock, sim.q, sim.v, sim.inputs, sim._previous, sim._t_inputs,
+                        TrackInput.LIMITS, sim.slip, sim.filters, *sim.model.packed, sim._work, sim._aux,
+                        sim._acc_rows, sim.out, values, self._index, flags)
+        kn.fill_table(table, self._arrays)
+        self._table_address = table.ctypes.data
+
+    def take(self, current_time: float, h: float):
+        """The step from the host's time current_time (s) over h (s), as the C layer takes it;
+        its outcome is `outcome()`."""
+        kn.communication_step_c.ctypes(current_time, h, self._table_address)
+
+    def outcome(self):
+        """Of the last step: None when it was taken, else why it was refused (kernels.REFUSE_*,
+        nothing changed); InputError for a refused input (nothing changed), DivergenceError as
+        Simulator.advance (values untouched), RuntimeError if the compiled step did not finish."""
+        status, detail, t = int(self.ctl[kn.CTL_STATUS]), int(self.ctl[kn.CTL_DETAIL]), float(self.ctl[kn.CTL_TIME])
+        if status == kn.STATUS_OK:
+            return None
+        if status == kn.STATUS_REFUSED:
+            return detail
+        if status == kn.STATUS_INPUT:
+            raise InputError(self.sim._refusal(self.values[0:self.n_in], detail))
+        if status == kn.STATUS_UNFINISHED:
+            raise RuntimeError("the compiled communication step raised (numba printed the error on stderr)")
+        raise DivergenceError(self.sim._diagnose(status, detail, t), t)
 
 
 OUTPUT_NAMES = (["body.x", "body.y", "body.z", "body.roll", "body.pitch", "body.yaw", "body.ay", "body.az",

@@ -51,7 +51,7 @@ MODEL_DIR = "flatwagon_model"
 STATUS_ADDRESS_VR = 0x7FFFFFF0   # get_string of this value reference: address of the status word
 VALUES_ADDRESS_VR = 0x7FFFFFF1   # ... "values kinds flags count": the shared value buffer
 KIND_INPUT, KIND_OUTPUT, KIND_PARAMETER = 1, 2, 3   # kinds[vr] (int8), as status_bridge.c reads them
-READY, INPUTS_SET = 0, 1                            # flags (int32) shared with the bridge
+READY, INPUTS_SET, ARMED, TRIED = 0, 1, 2, 3        # flags (int32) shared with the bridge
 STATE_VERSION = 2     # serialised with the framing of slave_support.py (state_to_bytes)
 
 # -- the variable contract (docs/fmu.md) ----------------------------------------------------
@@ -228,7 +228,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._values = np.array([0.0] * N_IN + [0.0] * N_OUT + [p.default for p in table])
         self._kinds = np.array([KIND_INPUT] * N_IN + [KIND_OUTPUT] * N_OUT + [KIND_PARAMETER] * len(table),
                                np.int8)
-        self._flags = np.zeros(2, np.int32)
+        self._flags = np.zeros(4, np.int32)
         self._flags[READY] = 1               # start values: nothing to compute before initialisation
         self._param_names = [p.name for p in table]
         self._is_output = (self._kinds == KIND_OUTPUT).tolist()
@@ -252,6 +252,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._mode = INSTANTIATED
         self._t0 = 0.0
         self._sim = None
+        self._stepper = None                 # the model's SharedStep while armed
+        self._step_table = np.zeros(self._sim_mod.kn.TABLE_SIZE if self._sim_mod else 2, np.int64)
         self._failure = None                 # why the run cannot go on (text), or None
         if self._load_error:
             self._failure = "the model could not be loaded from the FMU resources"
@@ -327,6 +329,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
             self._failure = None
             self._mode = RUNNING
             self._publish_outputs()
+            self._arm()
         except Exception:
             self._bug("exit_initialization_mode")
             self._init_failed("internal error (see the previous message)")
@@ -340,21 +343,21 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         return self._pkg.TrackInput(values=np.concatenate([self._values[0:N_IN], NO_RATES]))
 
     def do_step(self, current_time, step_size):
+        # The status bridge takes the step itself (the same compiled call as `take`) while
+        # armed, and comes here only when that step was not taken: TRIED says so, and its
+        # outcome is reported here without stepping again.
         self._begin()
         try:
-            sim = self._sim
-            if sim is None or self._failure is not None:
+            tried = bool(self._flags[TRIED])
+            self._flags[TRIED] = 0
+            if self._sim is None or self._failure is not None:
                 why = self._failure or "do_step called before initialisation (exit_initialization_mode)"
                 self._error(f"do_step at t = {current_time:.6g} s refused: {why}")
                 return False
-            why = self._step_refusal(sim, current_time, step_size)
-            if why:
-                self._error(f"do_step from t = {current_time!r} s with step {step_size!r} s refused: {why}; "
-                            "state unchanged")
-                return False
-            t = current_time - self._t0
-            try:     # inputs from the buffer, step and outputs into it: one compiled call
-                sim.advance_shared(t + step_size, self._values, N_IN, self._out_index, OUT_LO, self._flags)
+            if not tried:
+                self._stepper.take(current_time, step_size)
+            try:
+                refused = self._stepper.outcome()
             except self._sim_mod.InputError as exc:
                 self._error(f"do_step at t = {current_time:.6g} s rejected an input: {exc}; "
                             "state unchanged", Fmi2Status.discard)
@@ -363,28 +366,43 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
                 self._publish_outputs()
                 self._failure = (f"the run stopped at t = {exc.time + self._t0:.6g} s: {exc}; outputs "
                                  "hold the last good state (restore an FMU state to go on)")
+                self._arm()
                 self._error(f"do_step from t = {current_time:.6g} s: {self._failure}")
+                return False
+            if refused is not None:
+                self._error(f"do_step from t = {current_time!r} s with step {step_size!r} s refused: "
+                            f"{self._step_refusal(refused, current_time, step_size)}; state unchanged")
                 return False
             return True
         except Exception:
             self._bug("do_step")
             return False
 
-    def _step_refusal(self, sim, current_time, step_size):
-        """Why a communication step cannot be taken (text naming the value), or None."""
-        if not math.isfinite(current_time):
+    def _step_refusal(self, why, current_time, step_size):
+        """The text of refusal `why` (kernels.REFUSE_*, decided by the compiled step)."""
+        kn = self._sim_mod.kn
+        if why == kn.REFUSE_TIME:
             return f"the communication point t = {current_time!r} s is not a finite number"
-        if not math.isfinite(step_size) or step_size < 0.0:
+        if why == kn.REFUSE_STEP:
             return f"the step h = {step_size!r} s is not a finite number >= 0"
-        cap = sim.model.params["solver.max_communication_step"]
-        if step_size > cap:
-            return (f"the step h = {step_size!r} s is longer than solver.max_communication_step = {cap!r} s "
+        if why == kn.REFUSE_LONG:
+            return (f"the step h = {step_size!r} s is longer than solver.max_communication_step = "
+                    f"{self._sim.model.params['solver.max_communication_step']!r} s "
                     "(split it into shorter steps, or raise that parameter before initialisation)")
-        t = current_time - self._t0
-        if abs(t - sim.t) > 1e-9 * max(1.0, abs(t)):
-            return (f"the FMU is at t = {sim.t + self._t0!r} s, not at t = {current_time!r} s "
-                    "(restore an FMU state to go back)")
-        return None
+        return (f"the FMU is at t = {self._sim.t + self._t0!r} s, not at t = {current_time!r} s "
+                "(restore an FMU state to go back)")
+
+    def _arm(self):
+        """Let the status bridge take the communication steps (flag ARMED) while the run can
+        go on, on a SharedStep of the current simulator, start time and value buffer."""
+        self._flags[ARMED] = 0
+        if self._sim is None or self._failure is not None or self._mode != RUNNING:
+            self._stepper = None
+            return
+        self._stepper = self._sim_mod.SharedStep(self._sim, self._values, N_IN, self._out_index, OUT_LO,
+                                                 self._flags, self._step_table, self._t0,
+                                                 self._sim.model.params["solver.max_communication_step"])
+        self._flags[ARMED] = 1
 
     def terminate(self):
         self._begin()
@@ -431,9 +449,11 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
     def get_string(self, vrs):
         # the status bridge asks for the addresses of what it shares; there are no string variables
         self._begin()
+        step = self._sim_mod.SharedStep.address if self._sim_mod else 0
         shared = {STATUS_ADDRESS_VR: str(self._status_word.ctypes.data),
                   VALUES_ADDRESS_VR: (f"{self._values.ctypes.data} {self._kinds.ctypes.data} "
-                                      f"{self._flags.ctypes.data} {self._n_vars}")}
+                                      f"{self._flags.ctypes.data} {self._n_vars} {step} "
+                                      f"{self._step_table.ctypes.data}")}
         return [shared.get(vr, "") for vr in vrs]
 
     def _no_variables(self, what, vrs):
@@ -493,6 +513,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
                 self._flags[READY] = 1
             else:
                 self._publish_outputs()
+            self._arm()
         except Exception:
             self._bug("set_fmu_state")
 

@@ -20,6 +20,13 @@
  *     outputs in the buffer belong to the current state, `inputsSet` tells the next doStep
  *     to take the inputs from it. Any other call (parameters, unknown value references,
  *     outputs not ready) goes to Python as before, and
+ *   - takes fmi2DoStep without Python while the slave says it may (flag `armed`): the
+ *     slave shares the address of the model's compiled communication step, a C function
+ *     int32_t step(double t, double h, void* table), and of the table of its arrays, so a
+ *     step costs what the model's step costs. When that step is not taken (refused, an input
+ *     refused, diverged) the call goes to Python with the flag `tried` up, and Python reports
+ *     the outcome the compiled step left without stepping again. The bridge then answers
+ *     fmi2GetRealStatus(fmi2LastSuccessfulTime) itself (pythonfmu saw no step), and
  *   - in a host that is not a Python process, makes the embedded Python ready before
  *     pythonfmu's library is loaded (pythonReady below): libpython loaded globally and the
  *     interpreter started with the home and module path the build recorded in
@@ -44,6 +51,8 @@
 #define KIND_INPUT 1                 /* kinds[vr], as the slave writes them */
 #define FLAG_READY 0                 /* flags[], shared with the slave */
 #define FLAG_INPUTS_SET 1
+#define FLAG_ARMED 2
+#define FLAG_TRIED 3
 #define INNER_LIBRARY "resources/binaries/linux64/pythonfmu-export.so"
 #define PYTHON_ENV "resources/python_env.txt"
 
@@ -60,6 +69,10 @@ typedef struct {
     const int8_t* kinds;            /* their kinds (KIND_INPUT, ...) */
     volatile int32_t* flags;        /* FLAG_READY, FLAG_INPUTS_SET */
     size_t nValues;
+    int32_t (*step)(double, double, void*);   /* the model's compiled communication step, or NULL */
+    void* stepTable;                /* its table of arrays */
+    int stepTaken;                  /* the last doStep was taken here: lastTime answers for pythonfmu */
+    double lastTime;
 } Bridge;
 
 /* pythonfmu's entry points, loaded once per process */
@@ -323,19 +336,22 @@ static void findStatusWord(Bridge* b)
     if (end && *end == '\0' && address) b->status = (volatile int32_t*)(uintptr_t)address;
 }
 
-/* the value buffer from get_string of VALUES_ADDRESS_VR: "values kinds flags count" */
+/* the value buffer from get_string of VALUES_ADDRESS_VR: "values kinds flags count step table"
+ * (step and table 0 when the model is not loaded) */
 static void findValues(Bridge* b)
 {
     const fmi2ValueReference vr = VALUES_ADDRESS_VR;
     fmi2String text = NULL;
     b->values = NULL;
+    b->step = NULL;
+    b->stepTaken = 0;
     if (lib.GetString(b->inner, &vr, 1, &text) != fmi2OK || !text || !*text) return;
-    unsigned long long a[4];
+    unsigned long long a[6];
     char* p = (char*)text;
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < 6; i++) {
         char* end = NULL;
         a[i] = strtoull(p, &end, 10);
-        if (end == p || !a[i]) return;
+        if (end == p || (i < 4 && !a[i])) return;
         p = end;
     }
     if (*p != '\0') return;
@@ -343,6 +359,10 @@ static void findValues(Bridge* b)
     b->flags = (volatile int32_t*)(uintptr_t)a[2];
     b->nValues = (size_t)a[3];
     b->values = (double*)(uintptr_t)a[0];
+    if (a[4] && a[5]) {
+        b->step = (int32_t (*)(double, double, void*))(uintptr_t)a[4];
+        b->stepTable = (void*)(uintptr_t)a[5];
+    }
 }
 
 static fmi2Status merge(Bridge* b, fmi2Status s)
@@ -558,7 +578,17 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
     BEGIN;
-    return merge(B, lib.DoStep(B->inner, t, h, noSetFMUStatePriorToCurrentPoint));
+    Bridge* b = B;
+    b->stepTaken = 0;
+    if (b->values && b->step && b->flags[FLAG_ARMED]) {
+        if (b->step(t, h, b->stepTable)) {
+            b->stepTaken = 1;
+            b->lastTime = t + h;
+            return fmi2OK;
+        }
+        b->flags[FLAG_TRIED] = 1;
+    }
+    return merge(b, lib.DoStep(b->inner, t, h, noSetFMUStatePriorToCurrentPoint));
 }
 
 static fmi2Status unsupported(fmi2Component c, const char* what)
@@ -587,7 +617,14 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind k, fmi2Status* v) { return unsupported(c, "fmi2GetStatus"); }
-fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real* v) { return lib.GetRealStatus(B->inner, k, v); }
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real* v)
+{
+    if (k == fmi2LastSuccessfulTime && B->stepTaken && v) {
+        *v = B->lastTime;
+        return fmi2OK;
+    }
+    return lib.GetRealStatus(B->inner, k, v);
+}
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind k, fmi2Integer* v) { return unsupported(c, "fmi2GetIntegerStatus"); }
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind k, fmi2Boolean* v) { return unsupported(c, "fmi2GetBooleanStatus"); }
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind k, fmi2String* v) { return unsupported(c, "fmi2GetStringStatus"); }
