@@ -30,7 +30,13 @@ of VALUES_ADDRESS_VR): it answers fmi2GetReal, and fmi2SetReal of inputs, in C w
 calling Python while the `ready` flag says the buffer's outputs belong to the current state;
 anything else (parameters, bad value references, outputs not yet published) comes here.
 So outputs are published into the buffer after every state change (initialisation, do_step,
-set_fmu_state), and do_step takes the inputs from the buffer when the `inputs_set` flag is up.
+set_fmu_state), and a step takes the inputs from the buffer when the `inputs_set` flag is up.
+
+Steps. While the run can go on (`_arm`: the `armed` flag) the status bridge takes doStep in C
+by calling the model's compiled communication step on a table of the simulator's arrays
+(`SharedStep`, whose function and table addresses come with VALUES_ADDRESS_VR); do_step here
+runs only when that step was not taken (the `tried` flag: report its outcome) or when the
+bridge is absent (take the same compiled step through ctypes).
 """
 import importlib.util
 import json
