@@ -114,7 +114,7 @@ def test_bad_inputs_are_refused_with_their_name(name, value):
 def _shared(sim, t0=0.0):
     """A SharedStep on `sim` with a value buffer laid out as the FMU's: 24 inputs, then the outputs."""
     values = np.zeros(24 + kn.N_OUTPUTS)
-    flags = np.zeros(4, np.int32)
+    flags = np.zeros(5, np.int32)
     step = SharedStep(sim, values, 24, np.arange(kn.N_OUTPUTS), 24, flags, np.zeros(kn.TABLE_SIZE, np.int64),
                       t0, sim.model.params["solver.max_communication_step"])
     return step, values, flags
@@ -141,8 +141,11 @@ def test_shared_step_is_the_python_api_step_and_refuses_what_it_must_without_cha
         want.advance(k * h + h)
         _set(values, flags, row)
         step.take(k * h, h)
-        assert step.outcome() is None and flags[1] == 0 and flags[0] == 1
-        np.testing.assert_array_equal(values[24:], want.output_vector())
+        assert step.outcome() is None and flags[1] == 0 and (flags[0], flags[4]) == (0, 1)   # outputs stale
+        if k % 3 == 0:              # computed when asked for, from the state then
+            step.publish()
+            assert (flags[0], flags[4]) == (1, 0)
+            np.testing.assert_array_equal(values[24:], want.output_vector())
     assert got.get_state() == want.get_state()
 
     state, t = got.get_state(), got.t

@@ -473,7 +473,7 @@ print(json.dumps({"q": q, "unzip": str(unzip),
                   "file": sys.modules[info["package"]].__file__,
                   "misses": sum(sum(s.cache_misses.values()) for s in stats.values()),
                   "hits": sum(sum(s.cache_hits.values()) for s in stats.values()),
-                  "step_hits": kernels.communication_step_c.cache_hits}))
+                  "step_hits": kernels.communication_step_c.cache_hits + kernels.publish_outputs_c.cache_hits}))
 """
 
 
@@ -483,7 +483,7 @@ def test_fresh_extraction_compiles_nothing_and_runs_its_own_code(fmu_path):
     r = json.loads(proc.stdout.strip().splitlines()[-1])
     assert r["file"].startswith(r["unzip"])                  # the FMU's model, not the host's
     assert r["misses"] == 0 and r["hits"] > 0                # nothing compiled at start-up
-    assert r["step_hits"] == 1                               # the compiled step the bridge calls, too
+    assert r["step_hits"] == 2                               # the compiled step and outputs the bridge calls, too
     sim = Simulator(Parameters({"cargo.shift_y": 0.1}))
     sim.advance(1e-3)
     assert r["q"] == sim.outputs()["wheel.Q[1].left"]

@@ -736,22 +736,29 @@ def accept_inputs(new, inputs, previous, t, t_inputs, limits):
 
 
 @njit(cache=True)
-def advance_with_outputs(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work, aux, out):
-    """ros2_advance with the held inputs, then the outputs at t_end into `out`. On a failure
-    q, v, slip and filt are put back as they were at t (the caller keeps the last good state
-    without copying it) and `out` is left alone."""
+def advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work):
+    """ros2_advance with the held inputs. On a failure q, v, slip and filt are put back as
+    they were at t (the caller keeps the last good state without copying it)."""
     c, ev, eh, dev, deh = inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40]
     saved = np.concatenate((q, v, slip, filt))
     t_reached, status, detail = ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt,
                                              mats, work)
-    if status == STATUS_OK:
-        output_vector(q, v, t_reached, c, ev, eh, dev, deh, slip, filt, mats, aux, out)
-    else:
+    if status != STATUS_OK:
         n, m = q.shape[0], slip.shape[0]
         q[:] = saved[0:n]
         v[:] = saved[n:2 * n]
         slip[:] = saved[2 * n:2 * n + m]
         filt[:] = saved[2 * n + m:]
+    return t_reached, status, detail
+
+
+@njit(cache=True)
+def advance_with_outputs(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work, aux, out):
+    """advance_state, then the outputs at t_end into `out` (left alone on a failure)."""
+    t_reached, status, detail = advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work)
+    if status == STATUS_OK:
+        output_vector(q, v, t_reached, inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40],
+                      slip, filt, mats, aux, out)
     return t_reached, status, detail
 
 
@@ -825,10 +832,10 @@ def unpack_aux(ab, acc_rows):
 
 
 @njit(cache=True)
-def sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out):
-    """Whether every array has the size the packed model implies (the kernels index them
-    without bounds checks): q, v of n = len(M.indptr) − 1, 40 inputs, the aux buffer and its
-    acceleration rows, the outputs, and every span of sp inside its buffer."""
+def state_sizes_match(q, v, inputs, fb, ib, sp):
+    """Whether the arrays a step needs have the size the packed model implies (the kernels
+    index them without bounds checks): q, v of n = len(M.indptr) − 1, 40 inputs, and every
+    span of sp inside its buffer."""
     if sp.shape[0] != len(MAT_KINDS) or sp.shape[1] != 4:
         return False
     for k in range(sp.shape[0]):
@@ -836,8 +843,15 @@ def sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out):
         if sp[k, 0] < 0 or sp[k, 1] < 0 or sp[k, 0] + sp[k, 1] > size:
             return False
     n = sp[0, 1] - 1
-    if n != N_Q or q.shape[0] != n or v.shape[0] != n or inputs.shape[0] != 40:
+    return n == N_Q and q.shape[0] == n and v.shape[0] == n and inputs.shape[0] == 40
+
+
+@njit(cache=True)
+def sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out):
+    """state_sizes_match, and the aux buffer, its acceleration rows and the outputs as well."""
+    if not state_sizes_match(q, v, inputs, fb, ib, sp):
         return False
+    n = q.shape[0]
     if ab.shape[0] != AUX_SIZE or out.shape[0] != N_OUTPUTS or acc_rows.shape[0] != N_ACC_ROWS:
         return False
     for k in range(acc_rows.shape[0]):
@@ -869,7 +883,8 @@ def outputs_packed(q, v, t, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
 @njit(cache=True)
 def publish(out, index, values, lo, flags):
     """The outputs into an FMU's shared value buffer, values[lo + k] = out[index[k]], and
-    flags[0] (ready) = 1 when they are all finite, else 0 (status_bridge.c then asks Python)."""
+    flags[0] (ready) = 1 when they are all finite, else 0 (status_bridge.c then asks Python);
+    flags[4] (stale) = 0: the buffer's outputs are those of the state."""
     ready = 1
     for k in range(index.shape[0]):
         x = out[index[k]]
@@ -877,31 +892,37 @@ def publish(out, index, values, lo, flags):
         if not math.isfinite(x):
             ready = 0
     flags[0] = ready
+    flags[4] = 0
 
 
 @njit(cache=True)
-def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp, wb, ab,
-                acc_rows, out, values, n_in, index, lo, flags):
-    """One FMU communication step on the slave's shared value buffer, in one compiled call:
-    when flags[1] (inputs set) is up, the inputs values[0:n_in] are taken (accept_inputs) and
-    the flag lowered; then step_packed; then, if it succeeded, publish. Returns (t reached,
+def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp, wb, values,
+                n_in, flags):
+    """One FMU communication step on the slave's shared value buffer: when flags[1] (inputs
+    set) is up, the inputs values[0:n_in] are taken (accept_inputs) and the flag lowered;
+    then advance_state; if it succeeded, the buffer's outputs are marked stale (flags[0] = 0,
+    flags[4] = 1: publish_outputs computes them when they are asked for). Returns (t reached,
     status, detail); STATUS_INPUT (detail: the refused input's index) changes nothing."""
     if flags[1]:
         bad = accept_inputs(values[0:n_in], inputs, previous, t, t_inputs, limits)
         if bad >= 0:
             return t, STATUS_INPUT, bad
         flags[1] = 0
-    t_reached, status, detail = step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab,
-                                            acc_rows, out)
+    if (not state_sizes_match(q, v, inputs, fb, ib, sp) or slip.shape[0] != sp[15, 1]
+            or filt.shape[0] != N_FILTER or wb.shape[0] != WORK_SIZE):
+        raise ValueError("shared_step: an array's size does not match the model")
+    t_reached, status, detail = advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, unpack_mats(fb, ib, sp),
+                                              unpack_work(wb))
     if status == STATUS_OK:
-        publish(out, index, values, lo, flags)
+        flags[0] = 0
+        flags[4] = 1
     return t_reached, status, detail
 
-
 # -- the FMU's communication step, callable from C ----------------------------------------
-# communication_step_c takes the address of a table of (address, size) pairs of the arrays
-# of communication_step, in this order and with these dtypes (fill_table writes it), so that
-# the FMU's C layer (status_bridge.c) steps without calling Python.
+# communication_step_c and publish_outputs_c take the address of a table of (address, size)
+# pairs of the arrays of communication_step, in this order and with these dtypes (fill_table
+# writes it), so that the FMU's C layer (status_bridge.c) steps, and computes the outputs
+# when they are asked for, without calling Python.
 CTL_T0, CTL_MAX_STEP, CTL_STEP, CTL_REUSE, CTL_N_IN, CTL_LO, CTL_STATUS, CTL_DETAIL, CTL_TIME = range(9)
 N_CTL = 9
 TABLE_DTYPES = (np.float64, np.float64, np.float64, np.float64, np.float64, np.float64, np.float64,
@@ -937,14 +958,24 @@ def communication_step(current_time, h, ctl, clock, q, v, inputs, previous, t_in
         # within the tolerance a zero step may end before the model's time: it then stays
         t_reached, status, detail = shared_step(q, v, clock[0], max(t + h, clock[0]), ctl[CTL_STEP],
                                                 int(ctl[CTL_REUSE]), inputs, previous, t_inputs, limits, slip,
-                                                filt, fb, ib, sp, wb, ab, acc_rows, out, values,
-                                                int(ctl[CTL_N_IN]), index, int(ctl[CTL_LO]), flags)
+                                                filt, fb, ib, sp, wb, values, int(ctl[CTL_N_IN]), flags)
         if status == STATUS_OK:
             clock[0] = t_reached
         elif status != STATUS_INPUT and taken:
             inputs[:] = previous
     ctl[CTL_STATUS], ctl[CTL_DETAIL], ctl[CTL_TIME] = status, detail, t_reached
     return status
+
+
+@njit(cache=True)
+def publish_outputs(ctl, clock, q, v, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp, wb, ab, acc_rows,
+                    out, values, index, flags):
+    """The outputs of the state now (output_vector at the held inputs) into `out` and
+    published into the value buffer (publish: flags[0] = all finite, flags[4] = 0); returns
+    flags[0]. The arguments are those of communication_step after h."""
+    outputs_packed(q, v, clock[0], inputs, slip, filt, fb, ib, sp, ab, acc_rows, out)
+    publish(out, index, values, int(ctl[CTL_LO]), flags)
+    return flags[0]
 
 
 @intrinsic
@@ -963,23 +994,33 @@ def _entry(table, k, dtype):
     return carray(_address(table[2 * k]), (table[2 * k + 1],), dtype)
 
 
+@njit(cache=True)
+def _table_arrays(table_address):
+    """The arrays of a table that fill_table wrote, in communication_step's order from ctl on."""
+    t = carray(table_address, (TABLE_SIZE,), np.int64)
+    f, i = np.float64, np.int64
+    sp = _entry(t, 12, i)
+    return (_entry(t, 0, f), _entry(t, 1, f), _entry(t, 2, f), _entry(t, 3, f), _entry(t, 4, f), _entry(t, 5, f),
+            _entry(t, 6, f), _entry(t, 7, f), _entry(t, 8, f), _entry(t, 9, f), _entry(t, 10, f), _entry(t, 11, i),
+            sp.reshape((sp.shape[0] // 4, 4)), _entry(t, 13, f), _entry(t, 14, f), _entry(t, 15, i),
+            _entry(t, 16, f), _entry(t, 17, f), _entry(t, 18, i), _entry(t, 19, np.int32))
+
+
 @cfunc(types.int32(types.float64, types.float64, types.voidptr), cache=True)
 def communication_step_c(current_time, h, table_address):
     """communication_step on the arrays of a table (fill_table); 1 when the step was taken,
     else 0 (the outcome is in ctl; STATUS_UNFINISHED there if the compiled code raised, which
     numba reports on stderr). The C signature: int32_t (double, double, void*)."""
-    t = carray(table_address, (TABLE_SIZE,), np.int64)
-    f, i = np.float64, np.int64
-    ctl = _entry(t, 0, f)
-    ctl[CTL_STATUS] = STATUS_UNFINISHED
-    sp = _entry(t, 12, i)
-    status = communication_step(current_time, h, ctl, _entry(t, 1, f), _entry(t, 2, f), _entry(t, 3, f),
-                                _entry(t, 4, f), _entry(t, 5, f), _entry(t, 6, f), _entry(t, 7, f),
-                                _entry(t, 8, f), _entry(t, 9, f), _entry(t, 10, f), _entry(t, 11, i),
-                                sp.reshape((sp.shape[0] // 4, 4)), _entry(t, 13, f), _entry(t, 14, f),
-                                _entry(t, 15, i), _entry(t, 16, f), _entry(t, 17, f), _entry(t, 18, i),
-                                _entry(t, 19, np.int32))
-    return 1 if status == STATUS_OK else 0
+    arrays = _table_arrays(table_address)
+    arrays[0][CTL_STATUS] = STATUS_UNFINISHED
+    return 1 if communication_step(current_time, h, *arrays) == STATUS_OK else 0
+
+
+@cfunc(types.int32(types.voidptr), cache=True)
+def publish_outputs_c(table_address):
+    """publish_outputs on the arrays of a table; returns flags[0] (1: all outputs finite; 0
+    also when the compiled code raised). The C signature: int32_t (void*)."""
+    return publish_outputs(*_table_arrays(table_address))
 
 
 def fill_table(table, arrays):

@@ -121,7 +121,9 @@ class Simulator:
                                      self._acc_rows, self.out))
 
     def publish(self, values, index, lo: int, flags):
-        """The outputs now into a shared value buffer, as a SharedStep does after its step."""
+        """The outputs of the state now, computed afresh (after SharedStep steps `out` is
+        stale), into a shared value buffer, as a SharedStep's publish does."""
+        self._compute_outputs()
         kn.publish(self.out, index, values, lo, flags)
 
     def _finish(self, t, status, detail):
@@ -199,13 +201,18 @@ class SharedStep:
     """An FMU's communication steps on its shared value buffer, each one compiled call that
     C makes without Python (kernels.communication_step_c at `address`, with the table's
     address as its third argument) or Python makes through ctypes (`take`): the inputs
-    values[0:n_in] taken when flags[1] is up (then lowered), the step, and the outputs
-    index[k] published into values[lo + k] with flags[0] = whether they are all finite.
+    values[0:n_in] taken when flags[1] is up (then lowered), and the step. The outputs are
+    computed only when asked for: a step marks them stale (flags[0] = 0, flags[4] = 1), and
+    kernels.publish_outputs_c at `publish_address` (table address as its argument; `publish`
+    from Python) computes them and writes output index[k] into values[lo + k], with
+    flags[0] = whether they are all finite and flags[4] = 0. The simulator's `out` is that
+    of the last publish.
     `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps the
     arrays it names alive. `t0` (s) is the host's time of model time 0, `max_step` (s) the
     longest communication step taken."""
 
     address = kn.communication_step_c.address
+    publish_address = kn.publish_outputs_c.address
 
     def __init__(self, sim: Simulator, values, n_in: int, index, lo: int, flags, table, t0: float,
                  max_step: float):
@@ -222,6 +229,10 @@ class SharedStep:
         """The step from the host's time current_time (s) over h (s), as the C layer takes it;
         its outcome is `outcome()`."""
         kn.communication_step_c.ctypes(current_time, h, self._table_address)
+
+    def publish(self):
+        """The outputs of the state now into the value buffer, as the C layer computes them."""
+        kn.publish_outputs_c.ctypes(self._table_address)
 
     def outcome(self):
         """Of the last step: None when it was taken, else why it was refused (kernels.REFUSE_*,

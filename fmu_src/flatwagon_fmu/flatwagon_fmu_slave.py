@@ -28,9 +28,11 @@ Values. All Real variables live in one numpy array, `self._values` (value refere
 never re-bound), that the status bridge reads and writes directly (address from get_string
 of VALUES_ADDRESS_VR): it answers fmi2GetReal, and fmi2SetReal of inputs, in C without
 calling Python while the `ready` flag says the buffer's outputs belong to the current state;
-anything else (parameters, bad value references, outputs not yet published) comes here.
-So outputs are published into the buffer after every state change (initialisation, do_step,
-set_fmu_state), and a step takes the inputs from the buffer when the `inputs_set` flag is up.
+anything else (parameters, bad value references, outputs not finite) comes here. Outputs are
+published into the buffer after initialisation and set_fmu_state; a step only marks them
+`stale`, and they are computed when asked for (by the bridge in C, or here), so a host that
+reads every tenth step pays for a tenth of them. A step takes the inputs from the buffer
+when the `inputs_set` flag is up.
 
 Steps. While the run can go on (`_arm`: the `armed` flag) the status bridge takes doStep in C
 by calling the model's compiled communication step on a table of the simulator's arrays
@@ -57,7 +59,7 @@ MODEL_DIR = "flatwagon_model"
 STATUS_ADDRESS_VR = 0x7FFFFFF0   # get_string of this value reference: address of the status word
 VALUES_ADDRESS_VR = 0x7FFFFFF1   # ... "values kinds flags count": the shared value buffer
 KIND_INPUT, KIND_OUTPUT, KIND_PARAMETER = 1, 2, 3   # kinds[vr] (int8), as status_bridge.c reads them
-READY, INPUTS_SET, ARMED, TRIED = 0, 1, 2, 3        # flags (int32) shared with the bridge
+READY, INPUTS_SET, ARMED, TRIED, STALE = range(5)   # flags (int32) shared with the bridge
 STATE_VERSION = 2     # serialised with the framing of slave_support.py (state_to_bytes)
 
 # -- the variable contract (docs/fmu.md) ----------------------------------------------------
@@ -234,7 +236,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._values = np.array([0.0] * N_IN + [0.0] * N_OUT + [p.default for p in table])
         self._kinds = np.array([KIND_INPUT] * N_IN + [KIND_OUTPUT] * N_OUT + [KIND_PARAMETER] * len(table),
                                np.int8)
-        self._flags = np.zeros(4, np.int32)
+        self._flags = np.zeros(5, np.int32)
         self._flags[READY] = 1               # start values: nothing to compute before initialisation
         self._param_names = [p.name for p in table]
         self._is_output = (self._kinds == KIND_OUTPUT).tolist()
@@ -423,6 +425,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._begin()
         vals = self._values
         try:
+            if self._flags[STALE]:              # no bridge to compute them
+                self._publish_outputs()
             if not self._flags[READY] and any(map(self._is_output.__getitem__, vrs)):
                 bad = [name for name, x in zip(self._out_names, vals[OUT_LO:OUT_HI].tolist()) if not math.isfinite(x)]
                 if bad:
@@ -455,10 +459,11 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
     def get_string(self, vrs):
         # the status bridge asks for the addresses of what it shares; there are no string variables
         self._begin()
-        step = self._sim_mod.SharedStep.address if self._sim_mod else 0
+        shared_step = self._sim_mod.SharedStep if self._sim_mod else None
+        step, publish = (shared_step.address, shared_step.publish_address) if shared_step else (0, 0)
         shared = {STATUS_ADDRESS_VR: str(self._status_word.ctypes.data),
                   VALUES_ADDRESS_VR: (f"{self._values.ctypes.data} {self._kinds.ctypes.data} "
-                                      f"{self._flags.ctypes.data} {self._n_vars} {step} "
+                                      f"{self._flags.ctypes.data} {self._n_vars} {step} {publish} "
                                       f"{self._step_table.ctypes.data}")}
         return [shared.get(vr, "") for vr in vrs]
 
@@ -488,6 +493,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
     def _get_fmu_state(self):
         self._begin()
         try:
+            if self._flags[STALE]:
+                self._publish_outputs()
             sim = self._sim
             return {"flatwagon_fmu_state": STATE_VERSION, "guid": self._guid, "mode": self._mode,
                     "t0": self._t0, "values": self._values.tolist(), "inputs_set": bool(self._flags[INPUTS_SET]),

@@ -26,7 +26,9 @@
  *     step costs what the model's step costs. When that step is not taken (refused, an input
  *     refused, diverged) the call goes to Python with the flag `tried` up, and Python reports
  *     the outcome the compiled step left without stepping again. The bridge then answers
- *     fmi2GetRealStatus(fmi2LastSuccessfulTime) itself (pythonfmu saw no step), and
+ *     fmi2GetRealStatus(fmi2LastSuccessfulTime) itself (pythonfmu saw no step). A step
+ *     leaves the outputs `stale`; the first fmi2GetReal after it has them computed by the
+ *     model's compiled publish function, int32_t publish(void* table), and
  *   - in a host that is not a Python process, makes the embedded Python ready before
  *     pythonfmu's library is loaded (pythonReady below): libpython loaded globally and the
  *     interpreter started with the home and module path the build recorded in
@@ -53,6 +55,7 @@
 #define FLAG_INPUTS_SET 1
 #define FLAG_ARMED 2
 #define FLAG_TRIED 3
+#define FLAG_STALE 4
 #define INNER_LIBRARY "resources/binaries/linux64/pythonfmu-export.so"
 #define PYTHON_ENV "resources/python_env.txt"
 
@@ -70,7 +73,8 @@ typedef struct {
     volatile int32_t* flags;        /* FLAG_READY, FLAG_INPUTS_SET */
     size_t nValues;
     int32_t (*step)(double, double, void*);   /* the model's compiled communication step, or NULL */
-    void* stepTable;                /* its table of arrays */
+    int32_t (*publish)(void*);      /* its compiled output computation */
+    void* stepTable;                /* their table of arrays */
     int stepTaken;                  /* the last doStep was taken here: lastTime answers for pythonfmu */
     double lastTime;
 } Bridge;
@@ -336,8 +340,8 @@ static void findStatusWord(Bridge* b)
     if (end && *end == '\0' && address) b->status = (volatile int32_t*)(uintptr_t)address;
 }
 
-/* the value buffer from get_string of VALUES_ADDRESS_VR: "values kinds flags count step table"
- * (step and table 0 when the model is not loaded) */
+/* the value buffer from get_string of VALUES_ADDRESS_VR: "values kinds flags count step publish
+ * table" (the last three 0 when the model is not loaded) */
 static void findValues(Bridge* b)
 {
     const fmi2ValueReference vr = VALUES_ADDRESS_VR;
@@ -346,9 +350,9 @@ static void findValues(Bridge* b)
     b->step = NULL;
     b->stepTaken = 0;
     if (lib.GetString(b->inner, &vr, 1, &text) != fmi2OK || !text || !*text) return;
-    unsigned long long a[6];
+    unsigned long long a[7];
     char* p = (char*)text;
-    for (int i = 0; i < 6; i++) {
+    for (int i = 0; i < 7; i++) {
         char* end = NULL;
         a[i] = strtoull(p, &end, 10);
         if (end == p || (i < 4 && !a[i])) return;
@@ -359,9 +363,10 @@ static void findValues(Bridge* b)
     b->flags = (volatile int32_t*)(uintptr_t)a[2];
     b->nValues = (size_t)a[3];
     b->values = (double*)(uintptr_t)a[0];
-    if (a[4] && a[5]) {
+    if (a[4] && a[5] && a[6]) {
         b->step = (int32_t (*)(double, double, void*))(uintptr_t)a[4];
-        b->stepTable = (void*)(uintptr_t)a[5];
+        b->publish = (int32_t (*)(void*))(uintptr_t)a[5];
+        b->stepTable = (void*)(uintptr_t)a[6];
     }
 }
 
@@ -489,6 +494,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 {
     BEGIN;
     const Bridge* b = B;
+    if (b->values && b->step && b->flags[FLAG_STALE] && b->flags[FLAG_ARMED]) b->publish(b->stepTable);
     if (b->values && b->flags[FLAG_READY]) {
         size_t i = 0;
         for (; i < nvr && vr[i] < b->nValues; i++) value[i] = b->values[vr[i]];
