@@ -473,7 +473,7 @@ print(json.dumps({"q": q, "unzip": str(unzip),
                   "file": sys.modules[info["package"]].__file__,
                   "misses": sum(sum(s.cache_misses.values()) for s in stats.values()),
                   "hits": sum(sum(s.cache_hits.values()) for s in stats.values()),
-                  "step_hits": kernels.communication_step_c.cache_hits + kernels.publish_outputs_c.cache_hits}))
+                  "step_hits": sum(c.cache_hits for c in kernels.c_callbacks())}))
 """
 
 

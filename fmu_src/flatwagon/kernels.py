@@ -919,10 +919,10 @@ def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, sl
     return t_reached, status, detail
 
 # -- the FMU's communication step, callable from C ----------------------------------------
-# communication_step_c and publish_outputs_c take the address of a table of (address, size)
-# pairs of the arrays of communication_step, in this order and with these dtypes (fill_table
-# writes it), so that the FMU's C layer (status_bridge.c) steps, and computes the outputs
-# when they are asked for, without calling Python.
+# The C callbacks (c_callbacks: communication step, publish) take the address of a table of
+# (address, size) pairs of the arrays of communication_step, in this order and with these
+# dtypes (fill_table writes it), so that the FMU's C layer (status_bridge.c) steps, and
+# computes the outputs when they are asked for, without calling Python.
 CTL_T0, CTL_MAX_STEP, CTL_STEP, CTL_REUSE, CTL_N_IN, CTL_LO, CTL_STATUS, CTL_DETAIL, CTL_TIME = range(9)
 N_CTL = 9
 TABLE_DTYPES = (np.float64, np.float64, np.float64, np.float64, np.float64, np.float64, np.float64,
@@ -1006,8 +1006,7 @@ def _table_arrays(table_address):
             _entry(t, 16, f), _entry(t, 17, f), _entry(t, 18, i), _entry(t, 19, np.int32))
 
 
-@cfunc(types.int32(types.float64, types.float64, types.voidptr), cache=True)
-def communication_step_c(current_time, h, table_address):
+def _communication_step_c(current_time, h, table_address):
     """communication_step on the arrays of a table (fill_table); 1 when the step was taken,
     else 0 (the outcome is in ctl; STATUS_UNFINISHED there if the compiled code raised, which
     numba reports on stderr). The C signature: int32_t (double, double, void*)."""
@@ -1016,11 +1015,23 @@ def communication_step_c(current_time, h, table_address):
     return 1 if communication_step(current_time, h, *arrays) == STATUS_OK else 0
 
 
-@cfunc(types.int32(types.voidptr), cache=True)
-def publish_outputs_c(table_address):
+def _publish_outputs_c(table_address):
     """publish_outputs on the arrays of a table; returns flags[0] (1: all outputs finite; 0
     also when the compiled code raised). The C signature: int32_t (void*)."""
     return publish_outputs(*_table_arrays(table_address))
+
+
+_CALLBACKS = []
+
+
+def c_callbacks():
+    """(communication step, publish): numba C callbacks (CFunc: .address, .ctypes) of the
+    two functions above, compiled or loaded from numba's cache at the first call, not at
+    import: a program that never steps an FMU does not pay for compiling them."""
+    if not _CALLBACKS:
+        _CALLBACKS.extend((cfunc(types.int32(types.float64, types.float64, types.voidptr), cache=True)(
+            _communication_step_c), cfunc(types.int32(types.voidptr), cache=True)(_publish_outputs_c)))
+    return tuple(_CALLBACKS)
 
 
 def fill_table(table, arrays):

@@ -199,20 +199,17 @@ class Simulator:
 
 class SharedStep:
     """An FMU's communication steps on its shared value buffer, each one compiled call that
-    C makes without Python (kernels.communication_step_c at `address`, with the table's
-    address as its third argument) or Python makes through ctypes (`take`): the inputs
-    values[0:n_in] taken when flags[1] is up (then lowered), and the step. The outputs are
-    computed only when asked for: a step marks them stale (flags[0] = 0, flags[4] = 1), and
-    kernels.publish_outputs_c at `publish_address` (table address as its argument; `publish`
-    from Python) computes them and writes output index[k] into values[lo + k], with
+    C makes without Python (the step callback of `addresses()`, with the table's address as
+    its third argument) or Python makes through ctypes (`take`): the inputs values[0:n_in]
+    taken when flags[1] is up (then lowered), and the step. The outputs are computed only
+    when asked for: a step marks them stale (flags[0] = 0, flags[4] = 1), and the publish
+    callback (the table's address as its argument; `publish` from Python) computes them and writes output index[k] into values[lo + k], with
     flags[0] = whether they are all finite and flags[4] = 0. The simulator's `out` is that
     of the last publish.
     `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps the
     arrays it names alive. `t0` (s) is the host's time of model time 0, `max_step` (s) the
     longest communication step taken."""
 
-    address = kn.communication_step_c.address
-    publish_address = kn.publish_outputs_c.address
 
     def __init__(self, sim: Simulator, values, n_in: int, index, lo: int, flags, table, t0: float,
                  max_step: float):
@@ -224,15 +221,22 @@ class SharedStep:
                         sim._acc_rows, sim.out, values, self._index, flags)
         kn.fill_table(table, self._arrays)
         self._table_address = table.ctypes.data
+        self._step, self._publish = kn.c_callbacks()
+
+    @staticmethod
+    def addresses() -> tuple[int, int]:
+        """The C addresses of the step and publish callbacks (compiled at the first call)."""
+        step, publish = kn.c_callbacks()
+        return step.address, publish.address
 
     def take(self, current_time: float, h: float):
         """The step from the host's time current_time (s) over h (s), as the C layer takes it;
         its outcome is `outcome()`."""
-        kn.communication_step_c.ctypes(current_time, h, self._table_address)
+        self._step.ctypes(current_time, h, self._table_address)
 
     def publish(self):
         """The outputs of the state now into the value buffer, as the C layer computes them."""
-        kn.publish_outputs_c.ctypes(self._table_address)
+        self._publish.ctypes(self._table_address)
 
     def outcome(self):
         """Of the last step: None when it was taken, else why it was refused (kernels.REFUSE_*,

@@ -459,8 +459,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
     def get_string(self, vrs):
         # the status bridge asks for the addresses of what it shares; there are no string variables
         self._begin()
-        shared_step = self._sim_mod.SharedStep if self._sim_mod else None
-        step, publish = (shared_step.address, shared_step.publish_address) if shared_step else (0, 0)
+        step, publish = self._sim_mod.SharedStep.addresses() if self._sim_mod else (0, 0)
         shared = {STATUS_ADDRESS_VR: str(self._status_word.ctypes.data),
                   VALUES_ADDRESS_VR: (f"{self._values.ctypes.data} {self._kinds.ctypes.data} "
                                       f"{self._flags.ctypes.data} {self._n_vars} {step} {publish} "
