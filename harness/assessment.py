@@ -143,12 +143,19 @@ class Signals:
         self.s = scenario.start + np.asarray(self.out["position.s"], float)
         self.scenario = scenario
         self.error = result.error
+        self._filtered = {}
 
     def __getitem__(self, name):
         return np.asarray(self.out[name], float)
 
     def filtered(self, name):
-        return lowpass(self[name], self.dt)
+        """The signal low-passed at FILTER_HZ, filtered once per signal (read-only: the
+        criteria share it)."""
+        if name not in self._filtered:
+            y = lowpass(self[name], self.dt)
+            y.setflags(write=False)
+            self._filtered[name] = y
+        return self._filtered[name]
 
     def at(self, k: int, signal: str) -> dict:
         return {"signal": signal, "time_s": float(self.t[k]), "track_s_m": float(self.s[k])}

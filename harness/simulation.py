@@ -132,6 +132,14 @@ def _free_instances():
             pass
 
 
+def _by_address(function):
+    """An fmi2 get/set function of fmpy's library taking plain addresses for its
+    value-reference and value arrays: fmi2Status f(component, void*, size_t, void*)."""
+    import ctypes
+    prototype = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p)
+    return prototype(ctypes.cast(function, ctypes.c_void_p).value)
+
+
 def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reuse: bool = False) -> RunResult:
     """Run `scenario` (harness.scenario_file.Scenario) on the FMU at `fmu`.
 
@@ -140,7 +148,7 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
     import ctypes
 
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2ValueReference
+    from fmpy.fmi2 import FMU2Slave, fmi2ValueReference
 
     fmu = check_fmu(fmu)
     md = _model_description(fmu)
@@ -162,7 +170,7 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
     v, x_w, s0, track = scenario.speed, scenario.wheelset_x, scenario.start, scenario.track
     # every step's inputs in one evaluation: positions s_k = s0 + v·k·h (no drift)
     inputs = np.ascontiguousarray(track.fmu_inputs(s0 + v * (h * np.arange(n_steps + 1)), x_w), float)
-    times, rows = [], []
+    times = []
     error, status_label, k_done = None, None, 0
     unzip = _extracted(fmu)
     key = _file_key(fmu)
@@ -194,20 +202,30 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
         except FMICallException as exc:
             raise RuntimeError(f"the FMU refused to initialise ({STATUS[exc.status] if exc.status < 6 else exc.status})"
                                f": {log.last() or 'no message'}") from None
-        times.append(0.0)
-        rows.append(slave.getReal(out_vr))
-        # the steps call the FMU's C functions (fmpy's setReal and doStep wrappers build ctypes
-        # arrays from lists and check the status in Python at every call: ≈ 5 µs a step); a
-        # step's inputs are read in place from their row of `inputs`
-        set_real, do_step, get_real = slave.dll.fmi2SetReal, slave.dll.fmi2DoStep, slave.getReal
-        component, n_in_vr = slave.component, len(in_vr)
-        c_in_vr = (fmi2ValueReference * n_in_vr)(*in_vr)
-        row_ptr = ctypes.POINTER(fmi2Real)
+        # the steps call the FMU's C functions (fmpy's wrappers build ctypes arrays from lists
+        # and check the status in Python at every call: ≈ 5 µs a step, ≈ 60 µs a read of every
+        # output) with addresses: a step's inputs are read in place from their row of
+        # `inputs`, the outputs written in place into their row of `samples`
+        set_real, get_real = _by_address(slave.dll.fmi2SetReal), _by_address(slave.dll.fmi2GetReal)
+        do_step = slave.dll.fmi2DoStep
+        component, n_in_vr, n_out = slave.component, len(in_vr), len(out_vr)
+        c_in_vr, c_out_vr = (fmi2ValueReference * n_in_vr)(*in_vr), (fmi2ValueReference * n_out)(*out_vr)
+        in_addr, out_addr = ctypes.addressof(c_in_vr), ctypes.addressof(c_out_vr)
         base, row_bytes = inputs.ctypes.data, inputs.strides[0]
+        samples = np.empty((n_steps // per_out + 2, n_out))
+        sample_addr, sample_bytes = samples.ctypes.data, samples.strides[0]
+
+        def read(time):
+            status = get_real(component, out_addr, n_out, sample_addr + len(times) * sample_bytes)
+            if status > 1:
+                raise FMICallException(function="fmi2GetReal", status=status)
+            times.append(time)
+
+        read(0.0)
         for k in range(n_steps):
             t = k * h
             if k:
-                status = set_real(component, c_in_vr, n_in_vr, ctypes.cast(base + k * row_bytes, row_ptr))
+                status = set_real(component, in_addr, n_in_vr, base + k * row_bytes)
                 if status > 1:
                     raise FMICallException(function="fmi2SetReal", status=status)
             status = do_step(component, t, h, 1)
@@ -221,8 +239,7 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
                 break
             k_done = k + 1
             if k_done % per_out == 0 or k_done == n_steps:
-                times.append(k_done * h)
-                rows.append(get_real(out_vr))
+                read(k_done * h)
                 if progress is not None:
                     progress(k_done * h, duration)
     except KeyboardInterrupt:
@@ -244,7 +261,7 @@ def run_fmu(fmu, scenario, progress=None, instance_name: str = "flatwagon", reus
                 except Exception:
                     pass
     wall = _time.perf_counter() - t_wall
-    data = np.array(rows, float).reshape(len(rows), len(out_names))
+    data = samples[:len(times)] if times else np.empty((0, len(out_names)))
     n_in = max(1, min(k_done + (error is not None), n_steps))   # the inputs of every step started
     info = {"fmu": str(fmu), "wall_time_s": wall, "steps": k_done, "status": status_label or "OK",
             "input_names": list(FMU_INPUT_NAMES), "input_time": h * np.arange(n_in),
