@@ -1,10 +1,12 @@
 """Dynamic behaviour: symmetry, convergence, divergence."""
+import sys
+
 import numpy as np
 import pytest
 
 from flatwagon import Parameters, TrackInput
-from flatwagon.scenario import run
 from flatwagon import kernels as kn
+from flatwagon.scenario import run
 from flatwagon.simulator import DivergenceError, InputError, SharedStep, Simulator
 from flatwagon.track import Irregularities, Track, TrackLayout
 
@@ -200,3 +202,30 @@ def test_a_diverged_advance_keeps_the_inputs_of_the_last_good_point():
     with pytest.raises(DivergenceError):
         sim.advance(3.0)
     assert np.all(sim.inputs[0:4] == 0.0)
+
+
+def test_shared_step_refuses_a_buffer_that_does_not_fit_and_reports_a_compiled_failure(monkeypatch):
+    """The compiled code indexes the table's arrays without bounds checks: SharedStep checks
+    the value buffer's layout first; an array of the wrong size inside the simulator makes the
+    compiled step raise, which numba prints and the outcome reports (the C caller gets 0)."""
+    sim = Simulator(Parameters())
+    table = np.zeros(kn.TABLE_SIZE, np.int64)
+    flags = np.zeros(5, np.int32)
+    for values, n_in, index, lo in [(np.zeros(30), 24, np.arange(kn.N_OUTPUTS), 24),
+                                    (np.zeros(24 + kn.N_OUTPUTS), 30, np.arange(kn.N_OUTPUTS), 24),
+                                    (np.zeros(24 + kn.N_OUTPUTS), 24, np.arange(1, kn.N_OUTPUTS + 1), 24)]:
+        with pytest.raises(ValueError, match="do not fit"):
+            SharedStep(sim, values, n_in, index, lo, flags, table, 0.0, 60.0)
+    with pytest.raises(ValueError, match="do not fit"):
+        SharedStep(sim, np.zeros(24 + kn.N_OUTPUTS), 24, np.arange(kn.N_OUTPUTS), 24, np.zeros(4, np.int32),
+                   table, 0.0, 60.0)
+    sim.slip = np.zeros(3)                                   # not the model's friction elements
+    step, _, _ = _shared(sim)
+    state = sim.get_state()
+    printed = []                                             # numba: PyErr_WriteUnraisable
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: printed.append(str(u.exc_value)))
+    step.take(0.0, 1e-3)
+    with pytest.raises(RuntimeError, match="compiled communication step raised"):
+        step.outcome()
+    assert printed == ["shared_step: an array's size does not match the model"]
+    assert sim.get_state() == state

@@ -208,11 +208,17 @@ class SharedStep:
     of the last publish.
     `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps the
     arrays it names alive. `t0` (s) is the host's time of model time 0, `max_step` (s) the
-    longest communication step taken."""
+    longest communication step taken. ValueError when the buffer's layout does not hold
+    (the compiled code indexes it without bounds checks)."""
 
 
     def __init__(self, sim: Simulator, values, n_in: int, index, lo: int, flags, table, t0: float,
                  max_step: float):
+        index = np.asarray(index)
+        if not (0 < n_in <= lo and values.ndim == 1 and lo + index.size <= values.size and flags.size >= 5
+                and index.size and 0 <= index.min() and index.max() < kn.N_OUTPUTS):
+            raise ValueError(f"SharedStep: a value buffer of {values.size} with {n_in} inputs and outputs "
+                             f"from {lo}, {index.size} output indices and {flags.size} flags do not fit")
         self.sim, self.values, self.n_in = sim, values, n_in
         self.ctl = np.array([t0, max_step, sim.step, sim.reuse, n_in, lo, kn.STATUS_OK, 0, sim.t], float)
         self._index = np.ascontiguousarray(index, np.int64)
