@@ -358,6 +358,35 @@ def test_two_instances_are_independent(md, unzipdir, vr):
     assert qb == pytest.approx(150 * H * 15.0, rel=1e-6)
 
 
+def test_instances_step_in_parallel_threads_as_they_step_alone(md, unzipdir, vr):
+    """The bridge steps in compiled code without the GIL (fmpy's ctypes calls release it), so
+    instances in different threads, as in libcosim's thread pool, really step at the same
+    time: each must give what it gives alone."""
+    import threading
+    cases = [({"cargo.shift_y": 0.2}, 1), ({"cargo.shift_x": 0.77}, 2), ({}, 3)]
+    eta = {seed: irregularities(400, seed=seed) for _, seed in cases}
+    alone = []
+    for params, seed in cases:
+        fmu = make(md, unzipdir, vr, params, dict(zip(ETA, eta[seed][0])), name=f"alone{seed}")
+        alone.append(run_fmu(fmu, vr, eta[seed], 400))
+        close(fmu)
+    fmus = [make(md, unzipdir, vr, params, dict(zip(ETA, eta[seed][0])), name=f"thread{seed}")
+            for params, seed in cases]
+    together = [None] * len(cases)
+
+    def run(i):
+        together[i] = run_fmu(fmus[i], vr, eta[cases[i][1]], 400)
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(cases))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for fmu in fmus:
+        close(fmu)
+    for got, want in zip(together, alone):
+        np.testing.assert_array_equal(got, want)
+
+
 # -- bad input ----------------------------------------------------------------------------
 @pytest.mark.parametrize("name, value", [("cargo.mass", -1.0), ("speed", 0.0), ("wheel.conicity", math.nan)])
 def test_bad_parameter_is_refused_at_initialisation_with_error(md, unzipdir, vr, name, value):
