@@ -832,10 +832,10 @@ def unpack_aux(ab, acc_rows):
 
 
 @njit(cache=True)
-def state_sizes_match(q, v, inputs, fb, ib, sp):
-    """Whether the arrays a step needs have the size the packed model implies (the kernels
-    index them without bounds checks): q, v of n = len(M.indptr) − 1, 40 inputs, and every
-    span of sp inside its buffer."""
+def state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp):
+    """Whether the state's arrays have the size the packed model implies (the kernels index
+    them without bounds checks): q, v of n = len(M.indptr) − 1, 40 inputs, a slip per friction
+    element, the filters, and every span of sp inside its buffer."""
     if sp.shape[0] != len(MAT_KINDS) or sp.shape[1] != 4:
         return False
     for k in range(sp.shape[0]):
@@ -843,13 +843,14 @@ def state_sizes_match(q, v, inputs, fb, ib, sp):
         if sp[k, 0] < 0 or sp[k, 1] < 0 or sp[k, 0] + sp[k, 1] > size:
             return False
     n = sp[0, 1] - 1
-    return n == N_Q and q.shape[0] == n and v.shape[0] == n and inputs.shape[0] == 40
+    return (n == N_Q and q.shape[0] == n and v.shape[0] == n and inputs.shape[0] == 40
+            and slip.shape[0] == sp[15, 1] and filt.shape[0] == N_FILTER)
 
 
 @njit(cache=True)
-def sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out):
+def sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
     """state_sizes_match, and the aux buffer, its acceleration rows and the outputs as well."""
-    if not state_sizes_match(q, v, inputs, fb, ib, sp):
+    if not state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp):
         return False
     n = q.shape[0]
     if ab.shape[0] != AUX_SIZE or out.shape[0] != N_OUTPUTS or acc_rows.shape[0] != N_ACC_ROWS:
@@ -863,8 +864,7 @@ def sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out):
 @njit(cache=True)
 def step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, out):
     """advance_with_outputs on the flat buffers; ValueError when a size does not match."""
-    if (not sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out) or slip.shape[0] != sp[15, 1]
-            or filt.shape[0] != N_FILTER or wb.shape[0] != WORK_SIZE):
+    if not sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out) or wb.shape[0] != WORK_SIZE:
         raise ValueError("step_packed: an array's size does not match the model")
     return advance_with_outputs(q, v, t, t_end, h, reuse, inputs, slip, filt, unpack_mats(fb, ib, sp),
                                 unpack_work(wb), unpack_aux(ab, acc_rows), out)
@@ -873,8 +873,7 @@ def step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab
 @njit(cache=True)
 def outputs_packed(q, v, t, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
     """output_vector at the held inputs, on the flat buffers; ValueError when a size does not match."""
-    if (not sizes_match(q, v, inputs, fb, ib, sp, ab, acc_rows, out) or slip.shape[0] != sp[15, 1]
-            or filt.shape[0] != N_FILTER):
+    if not sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
         raise ValueError("outputs_packed: an array's size does not match the model")
     output_vector(q, v, t, inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40],
                   slip, filt, unpack_mats(fb, ib, sp), unpack_aux(ab, acc_rows), out)
@@ -908,8 +907,7 @@ def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, sl
         if bad >= 0:
             return t, STATUS_INPUT, bad
         flags[1] = 0
-    if (not state_sizes_match(q, v, inputs, fb, ib, sp) or slip.shape[0] != sp[15, 1]
-            or filt.shape[0] != N_FILTER or wb.shape[0] != WORK_SIZE):
+    if not state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp) or wb.shape[0] != WORK_SIZE:
         raise ValueError("shared_step: an array's size does not match the model")
     t_reached, status, detail = advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, unpack_mats(fb, ib, sp),
                                               unpack_work(wb))
@@ -918,13 +916,13 @@ def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, sl
         flags[4] = 1
     return t_reached, status, detail
 
+
 # -- the FMU's communication step, callable from C ----------------------------------------
 # The C callbacks (c_callbacks: communication step, publish) take the address of a table of
 # (address, size) pairs of the arrays of communication_step, in this order and with these
 # dtypes (fill_table writes it), so that the FMU's C layer (status_bridge.c) steps, and
 # computes the outputs when they are asked for, without calling Python.
 CTL_T0, CTL_MAX_STEP, CTL_STEP, CTL_REUSE, CTL_N_IN, CTL_LO, CTL_STATUS, CTL_DETAIL, CTL_TIME = range(9)
-N_CTL = 9
 TABLE_DTYPES = (np.float64, np.float64, np.float64, np.float64, np.float64, np.float64, np.float64,
                 np.float64, np.float64, np.float64, np.float64, np.int64, np.int64, np.float64, np.float64,
                 np.int64, np.float64, np.float64, np.int64, np.int32)

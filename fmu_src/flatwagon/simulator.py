@@ -166,15 +166,14 @@ class Simulator:
     def set_state(self, state: dict):
         """Restore a get_state; the arrays are overwritten in place (a SharedStep holds their
         addresses), ValueError if one has another length."""
-        arrays = {key: np.array(state[key], dtype) for key, (_, dtype) in self.STATE.items()}
-        for key, a in arrays.items():
-            if a.shape != getattr(self, self.STATE[key][0]).shape:
-                raise ValueError(f"state entry {key} has {a.size} values instead of "
-                                 f"{getattr(self, self.STATE[key][0]).size}")
+        pairs = [(getattr(self, attr), np.array(state[key], dtype)) for key, (attr, dtype) in self.STATE.items()]
+        for key, (now, new) in zip(self.STATE, pairs):
+            if new.shape != now.shape:
+                raise ValueError(f"state entry {key} has {new.size} values instead of {now.size}")
         self.t = float(state["t"])
         self._t_inputs[0] = float(state["t_inputs"])
-        for key, a in arrays.items():
-            getattr(self, self.STATE[key][0])[:] = a
+        for now, new in pairs:
+            now[:] = new
         self._inputs_new = False
         self._compute_outputs()
 
@@ -203,14 +202,14 @@ class SharedStep:
     its third argument) or Python makes through ctypes (`take`): the inputs values[0:n_in]
     taken when flags[1] is up (then lowered), and the step. The outputs are computed only
     when asked for: a step marks them stale (flags[0] = 0, flags[4] = 1), and the publish
-    callback (the table's address as its argument; `publish` from Python) computes them and writes output index[k] into values[lo + k], with
-    flags[0] = whether they are all finite and flags[4] = 0. The simulator's `out` is that
-    of the last publish.
+    callback (the table's address as its argument; `publish` from Python) computes them,
+    writes output index[k] into values[lo + k] and sets flags[0] = whether they are all
+    finite, flags[4] = 0. The simulator's `out` is that of the last publish.
     `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps the
-    arrays it names alive. `t0` (s) is the host's time of model time 0, `max_step` (s) the
-    longest communication step taken. ValueError when the buffer's layout does not hold
-    (the compiled code indexes it without bounds checks)."""
-
+    arrays it names alive (Simulator.reset makes new ones: then make a new SharedStep).
+    `t0` (s) is the host's time of model time 0, `max_step` (s) the longest communication
+    step taken. ValueError when the buffer's layout does not hold (the compiled code indexes
+    it without bounds checks)."""
 
     def __init__(self, sim: Simulator, values, n_in: int, index, lo: int, flags, table, t0: float,
                  max_step: float):
