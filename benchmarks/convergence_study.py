@@ -28,8 +28,17 @@ Long runs (issue 7, item 9; tables in docs/study.md, "Convergence"):
   at both steps: verdict, limiting criterion and utilisation, largest change of any
   utilisation (for a point whose verdict is close, such as the study's one inadmissible point).
 
+* `extremes`: do one long run's extremes converge? The study's run at 50 km/h, A_x = 0,
+  A_y = 0.1 m, its curve lengthened to a steady window of ≥ 30 s, on the FMU at the steps
+  5e-4, 2.5e-4, 1.25e-4 and 6.25e-5 s: per step the window's std, minimum and maximum of
+  Y[1].right and body roll, the largest RMS difference of Y[1].right to the finest run over
+  any 3 s of the window (% of its std); then at 5e-4 s with the cargo mass changed by 1e-8 of
+  its value, the RMS difference over 3 s around t = 12 ... 36 s (fraction of the std): does the
+  motion amplify a small difference?
+
 Run: python benchmarks/convergence_study.py [short] [study] [stability STABILITY_JSON]
-     [points V,AX,AY ...] [--fmu dist/FlatWagon.fmu] [--workers 2]      (no section named: short only)
+     [points V,AX,AY ...] [extremes] [--fmu dist/FlatWagon.fmu] [--workers 2]
+     (no section named: short only)
 """
 from __future__ import annotations
 
@@ -271,6 +280,64 @@ def points(specs, fmu, workers):
     print()
 
 
+def extremes(fmu):
+    """The `extremes` section (module docstring); prints a Markdown table and the sensitivity line."""
+    import copy
+
+    from flatwagon_harness.scenario_file import parse_scenario
+    from flatwagon_harness.simulation import run_fmu
+    from flatwagon_harness.study import study_sweep
+    from flatwagon_harness.sweep import steady_window
+    v = 50.0
+    sweep = study_sweep(curve=round(STEADY_S * v / 3.6 + 40.0))
+    point = {"speed_kmh": v, "cargo.shift_x": 0.0, "cargo.shift_y": 0.1}
+    steps = (5e-4, 2.5e-4, 1.25e-4, 6.25e-5)
+
+    def run_with(**parameters):
+        data = copy.deepcopy(sweep.scenario_dict(point))
+        data["parameters"].update(parameters)
+        scenario = parse_scenario(data, source="extremes", base_dir=str(sweep.base_dir))
+        result = run_fmu(fmu, scenario)
+        assert result.error is None, result.error
+        return scenario, result
+
+    t0 = time.perf_counter()
+    pairs = {h: run_with(**{"solver.step": h}) for h in steps}
+    runs = {h: result for h, (_, result) in pairs.items()}
+    scenario, finest = pairs[steps[-1]]
+    s0, s1 = steady_window(scenario, sweep.settle, sweep.window)
+    t = finest.time
+    position = scenario.start + finest.outputs["position.s"]
+    window = (position >= s0) & (position <= s1)
+    starts = np.arange(t[window][0], t[window][-1] - 3.0, 0.5)
+
+    def worst_rms(y, ref):
+        return max(np.sqrt(np.mean((y[m] - ref[m]) ** 2)) for m in (window & (t >= a) & (t < a + 3.0) for a in starts))
+
+    y_ref = finest.outputs["wheel.Y[1].right"]
+    std_ref = y_ref[window].std()
+    print(f"## One long run's extremes under step refinement (50 km/h, A_x = 0, A_y = 0.1 m; steady window "
+          f"{t[window][0]:.1f}–{t[window][-1]:.1f} s, outputs every {t[1] - t[0]:g} s; "
+          f"{time.perf_counter() - t0:.0f} s wall time)\n")
+    print("| step (s) | Y[1].right std (kN) | min (kN) | max (kN) | largest 3 s RMS difference to the finest "
+          "(% of std) | body roll std (mrad) | min (mrad) | max (mrad) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for h, r in runs.items():
+        y, roll = r.outputs["wheel.Y[1].right"][window], r.outputs["body.roll"][window]
+        print(f"| {h:g} | {y.std() / 1e3:.3f} | {y.min() / 1e3:.2f} | {y.max() / 1e3:.2f} | "
+              f"{100 * worst_rms(r.outputs['wheel.Y[1].right'], y_ref) / std_ref:.2f} | {roll.std() * 1e3:.3f} | "
+              f"{roll.min() * 1e3:.3f} | {roll.max() * 1e3:.3f} |")
+    mass = sweep.scenario_dict(point)["parameters"]["cargo.mass"]
+    _, moved = run_with(**{"cargo.mass": mass * (1 + 1e-8), "solver.step": steps[0]})
+    y0, y1 = runs[steps[0]].outputs["wheel.Y[1].right"], moved.outputs["wheel.Y[1].right"]
+    growth = []
+    for tt in (12.0, 18.0, 24.0, 30.0, 36.0):
+        m = window & (t >= tt - 1.5) & (t < tt + 1.5)
+        growth.append(f"{tt:g} s: {np.sqrt(np.mean((y1[m] - y0[m]) ** 2)) / y0[window].std():.1e}")
+    print(f"\ncargo mass changed by 1e-8 of its value (step {steps[0]:g} s), RMS difference of Y[1].right "
+          f"over 3 s / its std, around " + ", ".join(growth) + "\n")
+
+
 def main(argv):
     fmu = take_option(argv, "--fmu", "dist/FlatWagon.fmu", str)
     workers = take_option(argv, "--workers", 2, int)
@@ -290,6 +357,8 @@ def main(argv):
         if not specs or any(len(spec) != 3 for spec in specs):
             raise SystemExit("points: give one or more SPEED_KMH,A_X,A_Y (km/h, m, m), e.g. points 50,1.5,0.2")
         points(specs, fmu, workers)
+    if "extremes" in argv:
+        extremes(fmu)
 
 
 if __name__ == "__main__":
