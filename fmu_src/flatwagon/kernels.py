@@ -39,7 +39,7 @@ ROLL_BODY, ROLL_BOLSTER = 3, 42   # topology.ROLL, topology.bolster_roll(0)
 STATUS_OK, STATUS_NONFINITE, STATUS_CLIMB, STATUS_BLOWUP, STATUS_LIFT = 0, 1, 2, 3, 4
 STATUS_INPUT = 5  # shared_step: an input refused (detail: its index in the 40-value layout)
 STATUS_REFUSED = 6  # communication_step: the step itself refused (detail: one of REFUSE_*)
-STATUS_UNFINISHED = 7  # communication_step_c: no result (an exception in compiled code)
+STATUS_UNFINISHED = 7  # the C step callback (c_callbacks): no result (an exception in compiled code)
 # why communication_step refuses a step: the host's time is not finite, the step is not a
 # finite number >= 0, it is longer than the maximum, the host's time is not the FMU's
 REFUSE_TIME, REFUSE_STEP, REFUSE_LONG, REFUSE_ELSEWHERE = range(4)
