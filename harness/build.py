@@ -271,6 +271,14 @@ def run(params, curve, irregular, n=300, h=1e-3):
     fmu.freeInstance()
 run({}, 0.0, False)
 run({"cargo.shift_y": 0.2, "cargo.shift_x": 1.0}, 1 / 600, True)
+# without the status bridge the FMU's binary is pythonfmu's library, whose interpreter teardown
+# runs after its own static objects are destroyed (heap corruption at exit, status_bridge.c):
+# run it first, as the bridge does (a bridge's binary has no such function)
+import atexit, ctypes, glob, os
+for so in glob.glob(os.path.join(unzip, "binaries", "linux64", "*.so")):
+    finalize = getattr(ctypes.CDLL(so), "finalizePythonInterpreter", None)
+    if finalize is not None:
+        atexit.register(finalize)
 print("warm")
 """
 
@@ -449,7 +457,8 @@ def add_parser(sub):
     p.add_argument("--no-cache", action="store_true",
                    help="skip the numba warm-up (the FMU then compiles for 4-5 s at every fresh start)")
     p.add_argument("--no-status-bridge", action="store_true",
-                   help="ship pythonfmu's binary as it is (no fmi2Error, messages only with loggingOn)")
+                   help="ship pythonfmu's binary as it is (no fmi2Error, messages only with loggingOn; "
+                        "pythonfmu's library may corrupt the heap when the host process exits)")
     p.add_argument("--update-reference", action="store_true",
                    help="write the new modelDescription.xml files to modelDescription/")
     p.set_defaults(func=_cli)
