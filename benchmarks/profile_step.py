@@ -6,11 +6,12 @@ calls is timed on its own inside a compiled loop (no Python per call; the best o
 repetitions), at a state of that run, and multiplied by how often a step calls it:
 
     model       the input part of the forces (1 per communication step: the inputs are held),
-                the state part (2 per internal step), the slips' return mapping, the
+                the state part with the stage's tangent-stiffness product (stage_forces, 2 per
+                internal step), the slips' return mapping, the
                 body-acceleration filters and check_state (1 each), contact_tangent (per
                 renewal), output_vector (1 per communication step)
     integrator  the rest of ros2_advance: assemble + LU factorisation (per renewal), the
-                LU solves, the stiffness/mass products and vector updates
+                LU solves, the mass product and vector updates
     FMI glue    fmpy FMU2Slave (24 inputs set, doStep, 3 outputs read) minus the compiled
                 loop: fmpy's ctypes calls and the status bridge, which answers the gets and
                 sets and calls the model's compiled communication step itself (no Python)
@@ -46,7 +47,7 @@ SECTION = "## One communication step (benchmarks/profile_step.py)"
 def _time_kernels(n, q, v, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, tau, gt, out):
     """ns per call of each kernel a ROS2 step uses, each repeated n times."""
     mats = kn.unpack_mats(fb, ib, sp)
-    S, Kc, Cc, info = kn.unpack_work(wb)
+    S, Kc, Cc, info, _ = kn.unpack_work(wb)
     aux = kn.unpack_aux(ab, acc_rows)
     c, ev, eh, dev, deh = inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40]
     m = q.shape[0]
@@ -60,6 +61,8 @@ def _time_kernels(n, q, v, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, tau
     res = np.zeros(8)
     t = np.empty(10, dtype=np.int64)
     f_in = np.empty(m)
+    wheels = np.empty((8, 3))
+    tmp = np.empty(18)
     # model
     t[0] = _now()
     for _ in range(n):
@@ -67,7 +70,7 @@ def _time_kernels(n, q, v, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, tau
     t[1] = _now()
     for _ in range(n):
         rhs[:] = f_in
-        kn.state_forces(q, v, c, ev, eh, dev, deh, slip, mats, rhs)
+        kn.stage_forces(q, v, x, c, ev, eh, dev, deh, slip, mats, Kc, b, rhs, wheels)
     t[2] = _now()
     for _ in range(n):
         kn.update_slip(q, c, mats, sl)
@@ -77,7 +80,7 @@ def _time_kernels(n, q, v, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, tau
         kn.check_state(q, v, ev, eh, dev, deh, mats)
     t[3] = _now()
     for _ in range(n):
-        kn.contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc)
+        kn.contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp)
     t[4] = _now()
     for _ in range(n):
         kn.output_vector(q, v, 0.0, c, ev, eh, dev, deh, slip, filt, mats, aux, out)
@@ -92,7 +95,6 @@ def _time_kernels(n, q, v, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, tau
         kn.lu_solve(S, mats[20], mats[21], mats[22], b)
     t[7] = _now()
     for _ in range(n):
-        kn.stiffness_matvec_sub(mats, Kc, x, b)
         kn.csr_matvec_sub(mats[0], mats[1], mats[2], x, b)
     t[8] = _now()
     for _ in range(n):        # the vector updates of one ROS2 step
@@ -188,7 +190,7 @@ def main(argv):
     ns = np.min([_time_kernels(2000, *kargs)[0] for _ in range(bench_fmu.REPEATS)], axis=0)  # least disturbed
     in_forces, forces, slip_check, tangent, outputs, factor, solve, matvec, vector = ns / 1e3   # µs
     model = in_forces + 2 * sub * forces + sub * slip_check + renew_per_step * tangent + outputs
-    integrator = renew_per_step * factor + 2 * sub * solve + 2 * sub * matvec + sub * vector
+    integrator = renew_per_step * factor + 2 * sub * solve + sub * matvec + sub * vector
 
     fmu = bench_fmu.Fmu(fmu_path.resolve())
     best = bench_fmu.interleaved({"compiled": CompiledLoop(rows, h_comm),
@@ -207,10 +209,10 @@ def main(argv):
     say()
     say("| part | µs per communication step | what |")
     say("|---|---|---|")
-    say(f"| model | {model:.1f} | input forces {in_forces:.2f} µs × 1, state forces {forces:.2f} × {2 * sub}, slips + filters + check_state "
+    say(f"| model | {model:.1f} | input forces {in_forces:.2f} µs × 1, stage forces {forces:.2f} × {2 * sub}, slips + filters + check_state "
         f"{slip_check:.2f} × {sub}, contact_tangent {tangent:.2f} × {renew_per_step:.2f}, output_vector {outputs:.2f} |")
     say(f"| integrator | {integrator:.1f} | assemble + LU {factor:.2f} × {renew_per_step:.2f}, LU solve "
-        f"{solve:.2f} × {2 * sub}, K/M products {matvec:.2f} × {2 * sub}, vector updates {vector:.2f} × {sub} |")
+        f"{solve:.2f} × {2 * sub}, M product {matvec:.2f} × {sub}, vector updates {vector:.2f} × {sub} |")
     say(f"| compiled step, not attributed | {compiled_rest:.1f} | the compiled loop ({compiled_us:.1f} µs) "
         "minus the parts above (call and cache effects) |")
     say(f"| FMI glue | {fmpy_us - compiled_us:.1f} | fmpy loop minus the compiled loop (fmpy, the status "

@@ -219,7 +219,7 @@ def test_shared_step_refuses_a_buffer_that_does_not_fit_and_reports_a_compiled_f
     with pytest.raises(ValueError, match="do not fit"):
         SharedStep(sim, np.zeros(24 + kn.N_OUTPUTS), 24, np.arange(kn.N_OUTPUTS), 24, np.zeros(4, np.int32),
                    table, 0.0, 60.0)
-    sim.slip = np.zeros(3)                                   # not the model's friction elements
+    sim._slip = np.zeros(3)                                  # not the model's friction elements (the property refuses it)
     step, _, _ = _shared(sim)
     state = sim.get_state()
     printed = []                                             # numba: PyErr_WriteUnraisable

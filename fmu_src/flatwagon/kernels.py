@@ -45,8 +45,27 @@ STATUS_UNFINISHED = 7  # the C step callback (c_callbacks): no result (an except
 REFUSE_TIME, REFUSE_STEP, REFUSE_LONG, REFUSE_ELSEWHERE = range(4)
 BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get near it
 
+# The step's kernels neither allocate nor return arrays, so they are compiled without numba's
+# reference counting: its increments and decrements of every array argument and tuple item
+# took 17 % of a step (perf).
+kernel = njit(cache=True, _nrt=False)
 
-@njit(cache=True)
+
+@kernel
+def put(dst, lo, src):
+    """dst[lo:lo + len(src)] = src (an array assignment needs numba's runtime)."""
+    for k in range(src.shape[0]):
+        dst[lo + k] = src[k]
+
+
+@kernel
+def take(dst, src, lo):
+    """dst[:] = src[lo:lo + len(dst)]."""
+    for k in range(dst.shape[0]):
+        dst[k] = src[lo + k]
+
+
+@kernel
 def profile(u, cp):
     """Rolling radius gain Δr (m), its slope dΔr/du and curvature, eq. (24) with flange stiffening."""
     mu0, delta, a1 = cp[CP_MU0], cp[CP_DELTA], cp[CP_ALPHA1]
@@ -56,7 +75,7 @@ def profile(u, cp):
     return mu0 * u, mu0, 0.0
 
 
-@njit(cache=True)
+@kernel
 def creep_coefficient(P, cp):
     """Creep coefficient f (N) of eq. (29) at wheel load P (N): P in kN gives f in kN."""
     if P <= 0.0:
@@ -65,7 +84,7 @@ def creep_coefficient(P, cp):
     return cp[CP_CREEP] * 1e3 * (235.0 * pk - 2.4 * pk * pk + 0.01 * pk * pk * pk)
 
 
-@njit(cache=True)
+@kernel
 def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp):
     """Wheel–rail contact of one wheel (side s = +1 left, -1 right).
 
@@ -91,7 +110,7 @@ def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, d
     return N, ex, ey, F, dr, drp, drpp
 
 
-@njit(cache=True)
+@kernel
 def wheelset_contact(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w):
     """Both wheels of wheelset w. The spin settles quasi-statically (no traction or braking
     torque): longitudinal creepages are measured from their F-weighted mean, so that
@@ -115,7 +134,7 @@ def wheelset_contact(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w):
     return Nl, Nr, Txl, -Txl, -Fl * eyl, -Fr * eyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff
 
 
-@njit(cache=True)
+@kernel
 def csr_matvec_sub(ptr, idx, val, x, out):
     """out −= A x for A in CSR form."""
     for a in range(ptr.shape[0] - 1):
@@ -125,7 +144,7 @@ def csr_matvec_sub(ptr, idx, val, x, out):
         out[a] -= acc
 
 
-@njit(cache=True)
+@kernel
 def friction_force(delta, slip, k, limit):
     """Elasto-plastic dry friction: the pre-slip stiffness k (N/m or N·m/rad) in series with the
     Coulomb limit (N or N·m). Force k·(Δ − slip) clipped to ±limit."""
@@ -137,7 +156,7 @@ def friction_force(delta, slip, k, limit):
     return S
 
 
-@njit(cache=True)
+@kernel
 def friction_slip(delta, slip, k, limit):
     """The slip after the deformation reached Δ (return mapping): unchanged while the element
     sticks, dragged along so that the force stays at ±limit while it slides."""
@@ -149,7 +168,7 @@ def friction_slip(delta, slip, k, limit):
     return slip
 
 
-@njit(cache=True)
+@kernel
 def friction_state(e, q, c, mats):
     """(Δ, Coulomb limit) of friction row e."""
     Bp, Bi, Bv, Ed, Fd = mats[11], mats[12], mats[13], mats[14], mats[15]
@@ -166,7 +185,7 @@ def friction_state(e, q, c, mats):
     return delta, Fd[e] + max(load, 0.0)
 
 
-@njit(cache=True)
+@kernel
 def update_slip(q, c, mats, slip):
     """Return mapping of every friction element at the end of a step."""
     kd = mats[16]
@@ -175,7 +194,7 @@ def update_slip(q, c, mats, slip):
         slip[e] = friction_slip(delta, slip[e], kd[e], limit)
 
 
-@njit(cache=True)
+@kernel
 def bolster_roll_contact(q, c, cp, i):
     """Body on bolster i in roll, beyond the seated centre plate (k_cp, in K): relative roll
     α = θ − θ_bl,i. The plate (half width r_cp in the roll plane, load P_i) presses on its bowl
@@ -209,10 +228,10 @@ def bolster_roll_contact(q, c, cp, i):
 def forces(q, v, c, ev, eh, dev, deh, slip, mats, out):
     """Generalised forces f(q, v) (N, N·m) into `out`: M q̈ = f, friction with the slip held."""
     input_forces(c, mats, out)
-    state_forces(q, v, c, ev, eh, dev, deh, slip, mats, out)
+    state_forces(q, v, c, ev, eh, dev, deh, slip, mats, out, np.empty((8, 3)))
 
 
-@njit(cache=True)
+@kernel
 def input_forces(c, mats, out):
     """The part of the generalised forces that depends on the track inputs alone, f0 + Pc c
     (N, N·m), into `out`: constant while the inputs are held (ros2_advance computes it once)."""
@@ -224,12 +243,32 @@ def input_forces(c, mats, out):
         out[a] = acc
 
 
-@njit(cache=True)
-def state_forces(q, v, c, ev, eh, dev, deh, slip, mats, out):
-    """Adds the rest of f(q, v) to `out`, which holds input_forces (forces = both)."""
-    (Mp, Mi, Mv, Kp, Ki, Kv, Cp, Ci, Cv, f0, Pc, Bp, Bi, Bv, Ed, Fd, kd, widx, wyaw, cp) = mats[:20]
-    csr_matvec_sub(Kp, Ki, Kv, q, out)
-    csr_matvec_sub(Cp, Ci, Cv, v, out)
+@kernel
+def state_forces(q, v, c, ev, eh, dev, deh, slip, mats, out, wheels):
+    """Adds the rest of f(q, v) to `out`, which holds input_forces (forces = both); the wheel
+    forces into `wheels` (see contact_forces)."""
+    csr_matvec_sub(mats[3], mats[4], mats[5], q, out)
+    csr_matvec_sub(mats[6], mats[7], mats[8], v, out)
+    nonlinear_forces(q, v, c, ev, eh, dev, deh, slip, mats, out, wheels)
+
+
+@kernel
+def stage_forces(q, v, gq, c, ev, eh, dev, deh, slip, mats, Kc, x, out, wheels):
+    """Adds state_forces(q, v) − K_t·gq to `out` (the state part of a ROS2 stage's right-hand
+    side; K_t as in assemble), with K·(q + gq) as one product (x: scratch of len(q))."""
+    for a in range(q.shape[0]):
+        x[a] = q[a] + gq[a]
+    csr_matvec_sub(mats[3], mats[4], mats[5], x, out)
+    csr_matvec_sub(mats[6], mats[7], mats[8], v, out)
+    nonlinear_forces(q, v, c, ev, eh, dev, deh, slip, mats, out, wheels)
+    pre_slip_contact_matvec_sub(mats, Kc, gq, out)
+
+
+@kernel
+def nonlinear_forces(q, v, c, ev, eh, dev, deh, slip, mats, out, wheels):
+    """Adds the forces of the dry-friction elements, the body's roll on the bolsters and the
+    wheel–rail contact (contact_forces, which fills `wheels`) to `out`."""
+    Bp, Bi, Bv, Fd, kd, cp = mats[11], mats[12], mats[13], mats[15], mats[16], mats[19]
     for e in range(Fd.shape[0]):
         delta, limit = friction_state(e, q, c, mats)
         S = friction_force(delta, slip[e], kd[e], limit)
@@ -239,29 +278,38 @@ def state_forces(q, v, c, ev, eh, dev, deh, slip, mats, out):
         m, _ = bolster_roll_contact(q, c, cp, i)
         out[ROLL_BODY] += m
         out[ROLL_BOLSTER + i] -= m
+    contact_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels)
+
+
+@kernel
+def contact_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels):
+    """Adds the wheel–rail contact forces to `out`; per wheel k = 2w + j into wheels[k]: the
+    vertical force N without the rail inertia, the lateral force Y of the rail on the wheel
+    (creep plus the lateral part of the normal force, + left) and T_x (N)."""
+    widx, wyaw, cp = mats[17], mats[18], mats[19]
     r, b2 = cp[CP_R], cp[CP_B2]
     for w in range(4):
         Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, _, _, _, _, _ = wheelset_contact(
             q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w)
         iy, iz, it, ip = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 3]
-        for s, N, Ty, drp, ir in ((1.0, Nl, Tyl, drpl, widx[w, 4]), (-1.0, Nr, Tyr, drpr, widx[w, 5])):
+        for j, s, N, Ty, drp, T in ((0, 1.0, Nl, Tyl, drpl, Txl), (1, -1.0, Nr, Tyr, drpr, Txr)):
             lat = -N * s * drp + Ty     # lateral force of the rail on the wheel
             out[iy] += lat
             out[iz] += N
             out[it] += r * lat + N * s * b2
-            out[ir] -= lat
+            out[widx[w, 4 + j]] -= lat
+            wheels[2 * w + j, 0], wheels[2 * w + j, 1], wheels[2 * w + j, 2] = N, lat, T
         out[ip] -= b2 * (Txl - Txr)      # yaw moment of the longitudinal creep forces
 
 
-@njit(cache=True)
-def contact_tangent(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, Kc, Cc):
+@kernel
+def contact_tangent(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, Kc, Cc, tmp):
     """Per wheelset the 6×6 blocks (on y_k, z_k, θ_k, ψ_i, y_p,l, y_p,r) of −∂f/∂q and −∂f/∂v of
-    the contact forces, with the creep coefficients frozen (enough for a W-method)."""
+    the contact forces, with the creep coefficients frozen (enough for a W-method); tmp:
+    scratch of 18."""
     r, b2, vv = cp[CP_R], cp[CP_B2], cp[CP_V]
     kz, cz = cp[CP_KZ], cp[CP_CZ]
-    av = np.zeros(6)
-    gw = np.zeros(6)
-    dex = np.zeros(6)   # ∂(ε_x,left − ε_x,right)/∂q
+    av, gw, dex = tmp[0:6], tmp[6:12], tmp[12:18]   # dex: ∂(ε_x,left − ε_x,right)/∂q
     for w in range(4):
         Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff = wheelset_contact(
             q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w)
@@ -293,7 +341,7 @@ def tangent_dense(q, v, c, ev, eh, dev, deh, mats, Kt, Ct):
     friction elements stuck."""
     Kc = np.zeros((4, 6, 6))
     Cc = np.zeros((4, 6, 6))
-    contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc)
+    contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, np.empty(18))
     assemble(0.0, 1.0, mats, Kc, Cc, Kt, False)
     assemble(1.0, 0.0, mats, Kc, Cc, Ct, False)
     cp = mats[19]
@@ -333,7 +381,7 @@ def force_jacobian_fd(q, v, c, ev, eh, dev, deh, slip, relaxed, mats, h, wrt_v, 
             J[a, b] = (fp[a] - fm[a]) / (2.0 * h)
 
 
-@njit(cache=True)
+@kernel
 def assemble(a_c, a_k, mats, Kc, Cc, S, with_mass):
     """S = [M] + a_c·Ct + a_k·Kt, dense; the friction elements with their pre-slip stiffness
     (stuck), whatever their state: the Jacobian then depends continuously on the state, and
@@ -360,12 +408,11 @@ def assemble(a_c, a_k, mats, Kc, Cc, S, with_mass):
                 S[widx[w, a], widx[w, b]] += a_c * Cc[w, a, b] + a_k * Kc[w, a, b]
 
 
-@njit(cache=True)
-def stiffness_matvec_sub(mats, Kc, x, out):
-    """out −= Kt x with Kt = K + pre-slip stiffnesses + contact blocks (as assemble)."""
-    (Mp, Mi, Mv, Kp, Ki, Kv, Cp, Ci, Cv, f0, Pc, Bp, Bi, Bv, Ed, Fd, kd, widx, wyaw, cp) = mats[:20]
-    csr_matvec_sub(Kp, Ki, Kv, x, out)
-    for e in range(Fd.shape[0]):
+@kernel
+def pre_slip_contact_matvec_sub(mats, Kc, x, out):
+    """out −= (Kt − K) x: the friction elements' pre-slip stiffnesses and the contact blocks."""
+    Bp, Bi, Bv, kd, widx = mats[11], mats[12], mats[13], mats[16], mats[17]
+    for e in range(kd.shape[0]):
         acc = 0.0
         for k in range(Bp[e], Bp[e + 1]):
             acc += Bv[k] * x[Bi[k]]
@@ -380,7 +427,7 @@ def stiffness_matvec_sub(mats, Kc, x, out):
             out[widx[w, a]] -= acc
 
 
-@njit(cache=True)
+@kernel
 def lu_factor(A, order, nb_ptr, nb_idx):
     """In-place sparse LU without pivoting, eliminating in `order`; nb_idx[nb_ptr[t]:nb_ptr[t+1]]
     are the coordinates coupled to the t-th pivot (fill included) that are eliminated after it.
@@ -400,7 +447,7 @@ def lu_factor(A, order, nb_ptr, nb_idx):
                     A[i, j] -= lik * A[k, j]
 
 
-@njit(cache=True)
+@kernel
 def lu_solve(LU, order, nb_ptr, nb_idx, b):
     """Solve with the factors of lu_factor, in place."""
     n = order.shape[0]
@@ -419,7 +466,7 @@ def lu_solve(LU, order, nb_ptr, nb_idx, b):
         b[k] = acc / LU[k, k]
 
 
-@njit(cache=True)
+@kernel
 def check_state(q, v, ev, eh, dev, deh, mats):
     """Status code and detail (wheel k = 2w + j or coordinate index) of a state after a step:
     non-finite or runaway coordinates, a wheel climbing beyond its flange height, or a wheel
@@ -459,14 +506,14 @@ FILTER_OMEGA = 2.0 * math.pi * FILTER_BAND / math.sqrt(math.sqrt(2.0) - 1.0)
 N_FILTER = 6  # ẏ → (w1, w2), a_q + gθ → (u1, u2), ż → (w1, w2) of the body
 
 
-@njit(cache=True)
+@kernel
 def low_pass(w, x0, x1, decay, ramp):
     """One first-order low-pass stage w' = ω(x − w) over a step, exact for x linear in time
     from x0 to x1: decay = e^(−ωτ), ramp = (1 − decay)/(ωτ)."""
     return decay * w + x1 - decay * x0 - (x1 - x0) * ramp
 
 
-@njit(cache=True)
+@kernel
 def filter_inputs(q, v, c, mats, x):
     """The signals the body-acceleration filters take: ẏ, a_q + gθ, ż."""
     fc = mats[27]
@@ -476,7 +523,7 @@ def filter_inputs(q, v, c, mats, x):
     x[0], x[1], x[2] = v[1], a, v[2]
 
 
-@njit(cache=True)
+@kernel
 def filter_step(x0, x1, tau, filt):
     """Advance the two-stage filters of the three signals over a step of τ."""
     wt = FILTER_OMEGA * tau
@@ -488,7 +535,7 @@ def filter_step(x0, x1, tau, filt):
         filt[2 * s] = w1
 
 
-@njit(cache=True)
+@kernel
 def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats, work):
     """Advance (q, v, slip, filt) in place from t to t_end with the two-stage L-stable
     Rosenbrock W-method ROS2 (Verwer et al. 1999), n = max(1, ceil((t_end − t)/h)) equal
@@ -502,15 +549,16 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
     last-bit difference of the inputs or of a host's time arithmetic could cross), and the
     matrix depends continuously on the state (the friction elements always with their
     pre-slip stiffness). Any t_end > t works: a remainder below 1e-6 h is one exact small
-    step. `work` = (S, Kc, Cc, info); info = [steps since renewal, τ' of the LU].
+    step. `work` = (S, Kc, Cc, info, scratch); info = [steps since renewal, τ' of the LU].
     Returns (t reached, status, detail)."""
-    S, Kc, Cc, info = work
+    S, Kc, Cc, info, scratch = work
     n = q.shape[0]
-    scratch = np.empty(9 * n + 6)   # one allocation, then views: ten small ones cost ≈ 1.5 µs a call
     rhs, gq, m2 = scratch[0:n], scratch[n:2 * n], scratch[2 * n:3 * n]
     k1q, k1v, q2 = scratch[3 * n:4 * n], scratch[4 * n:5 * n], scratch[5 * n:6 * n]
     v2, rq, f_in = scratch[6 * n:7 * n], scratch[7 * n:8 * n], scratch[8 * n:9 * n]
-    x0, x1 = scratch[9 * n:9 * n + 3], scratch[9 * n + 3:9 * n + 6]
+    x0, x1, x = scratch[9 * n:9 * n + 3], scratch[9 * n + 3:9 * n + 6], scratch[9 * n + 6:10 * n + 6]
+    wheels = scratch[10 * n + 6:10 * n + 30].reshape((8, 3))
+    tmp = scratch[10 * n + 30:10 * n + 48]
     Mp, Mi, Mv = mats[0], mats[1], mats[2]
     order, nb_ptr, nb_idx = mats[20], mats[21], mats[22]
     g = GAMMA
@@ -531,7 +579,7 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
             info[0] += 1
         if renew:
             gt = g * tau
-            contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc)
+            contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp)
             assemble(gt, gt * gt, mats, Kc, Cc, S, True)
             lu_factor(S, order, nb_ptr, nb_idx)
             info[0] = 1
@@ -539,11 +587,10 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
         gt = g * info[1]
         filter_inputs(q, v, c, mats, x0)
         # stage 1: (I − γτJ) k1 = F(y):  S k1v = f(q, v) − γτ Kt v,  k1q = v + γτ k1v
-        rhs[:] = f_in
-        state_forces(q, v, c, ev, eh, dev, deh, slip, mats, rhs)
         for a in range(n):
             gq[a] = gt * v[a]
-        stiffness_matvec_sub(mats, Kc, gq, rhs)
+        put(rhs, 0, f_in)
+        stage_forces(q, v, gq, c, ev, eh, dev, deh, slip, mats, Kc, x, rhs, wheels)
         lu_solve(S, order, nb_ptr, nb_idx, rhs)
         for a in range(n):
             k1v[a] = rhs[a]
@@ -556,10 +603,9 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
             rq[a] = v2[a] - 2.0 * k1q[a]
             gq[a] = gt * rq[a]
             m2[a] = 2.0 * k1v[a]
-        rhs[:] = f_in
-        state_forces(q2, v2, c, ev, eh, dev, deh, slip, mats, rhs)
+        put(rhs, 0, f_in)
+        stage_forces(q2, v2, gq, c, ev, eh, dev, deh, slip, mats, Kc, x, rhs, wheels)
         csr_matvec_sub(Mp, Mi, Mv, m2, rhs)
-        stiffness_matvec_sub(mats, Kc, gq, rhs)
         lu_solve(S, order, nb_ptr, nb_idx, rhs)
         for a in range(n):
             k2q = rq[a] + gt * rhs[a]
@@ -579,23 +625,27 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
 def wheel_loads(q, v, acc, c, ev, eh, dev, deh, mats, Q, Yl, Tx):
     """Per wheel k = 2w + j: vertical force Q (with the rail inertia a_pz·ẅ), lateral force Y of
     the rail on the wheel (creep plus the lateral part of the normal force, + left) and T_x (N)."""
-    widx, wyaw, cp = mats[17], mats[18], mats[19]
+    wheels = np.empty((8, 3))
+    contact_forces(q, v, c, ev, eh, dev, deh, mats, np.zeros(q.shape[0]), wheels)
+    loads_of_wheels(wheels, acc, mats, Q, Yl, Tx)
+
+
+@kernel
+def loads_of_wheels(wheels, acc, mats, Q, Yl, Tx):
+    """wheel_loads from the wheel forces of contact_forces and the accelerations."""
+    widx, cp = mats[17], mats[19]
     b2 = cp[CP_B2]
-    for w in range(4):
-        Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, _, _, _, _, _ = wheelset_contact(
-            q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w)
-        iz, it = widx[w, 1], widx[w, 2]
-        for j, s, N, Ty, drp, T in ((0, 1.0, Nl, Tyl, drpl, Txl), (1, -1.0, Nr, Tyr, drpr, Txr)):
-            k = 2 * w + j
-            Q[k] = N - cp[CP_APZ] * (acc[iz] + s * b2 * acc[it])
-            Yl[k] = Ty - N * s * drp
-            Tx[k] = T
+    for k in range(8):
+        w, s = k // 2, 1.0 - 2.0 * (k % 2)
+        Q[k] = wheels[k, 0] - cp[CP_APZ] * (acc[widx[w, 1]] + s * b2 * acc[widx[w, 2]])
+        Yl[k] = wheels[k, 1]
+        Tx[k] = wheels[k, 2]
 
 
 K_CAP = 100.0  # derailment coefficient reported when no wheel presses a flange
 
 
-@njit(cache=True)
+@kernel
 def derailment(Q, Y, nadal):
     """(min K, max flange-ward Y/Q) over the 8 wheels k = 2w + j. The flange of the left wheel
     faces right, so its flanging force is −Y. K = nadal·Q/Y_f for a wheel pressed against its
@@ -620,13 +670,13 @@ N_OUTPUTS = 67
 N_REPORTED = 12  # element forces the outputs need: securing 1-4, then axle box lateral (w, j)
 
 
-@njit(cache=True)
+@kernel
 def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     """All outputs, in the order of simulator.OUTPUT_NAMES, into `out` (SI units).
 
     aux = (Minv, acc_rows, body a_q row (8), reported-element rows B (12×N_Q), E (12×8),
     E_rate (12×8), k, β, friction element of the row or −1 (12 each), [speed, g, nadal, ℓ],
-    scratch (N_Q + N_Q + 24 + 12)); only the rows acc_rows of M⁻¹ are used: the accelerations
+    scratch (N_Q + N_Q + 24 + 12 + 24)); only the rows acc_rows of M⁻¹ are used: the accelerations
     the outputs need."""
     Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, scratch = aux
     widx, wyaw = mats[17], mats[18]
@@ -636,7 +686,9 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     Q = scratch[2 * n:2 * n + 8]
     Yl = scratch[2 * n + 8:2 * n + 16]
     Tx = scratch[2 * n + 16:2 * n + 24]
-    forces(q, v, c, ev, eh, dev, deh, slip, mats, f)
+    wheels = scratch[2 * n + 24 + N_REPORTED:2 * n + 48 + N_REPORTED].reshape((8, 3))
+    input_forces(c, mats, f)
+    state_forces(q, v, c, ev, eh, dev, deh, slip, mats, f, wheels)
     # M⁻¹ and the element rows are mostly zeros: skipping them adds the same terms in the same order
     for r in acc_rows:
         a = 0.0
@@ -645,7 +697,7 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
             if m != 0.0:
                 a += m * f[b]
         acc[r] = a
-    wheel_loads(q, v, acc, c, ev, eh, dev, deh, mats, Q, Yl, Tx)
+    loads_of_wheels(wheels, acc, mats, Q, Yl, Tx)
     speed, g, nadal, half_base = sc[0], sc[1], sc[2], sc[3]
     a_q = 0.0
     for k in range(c.shape[0]):
@@ -735,24 +787,28 @@ def accept_inputs(new, inputs, previous, t, t_inputs, limits):
     return -1
 
 
-@njit(cache=True)
+@kernel
 def advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work):
     """ros2_advance with the held inputs. On a failure q, v, slip and filt are put back as
     they were at t (the caller keeps the last good state without copying it)."""
     c, ev, eh, dev, deh = inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40]
-    saved = np.concatenate((q, v, slip, filt))
+    n, m = q.shape[0], slip.shape[0]
+    saved = work[4][10 * n + 48:]   # past ros2_advance's scratch
+    put(saved, 0, q)
+    put(saved, n, v)
+    put(saved, 2 * n, slip)
+    put(saved, 2 * n + m, filt)
     t_reached, status, detail = ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt,
                                              mats, work)
     if status != STATUS_OK:
-        n, m = q.shape[0], slip.shape[0]
-        q[:] = saved[0:n]
-        v[:] = saved[n:2 * n]
-        slip[:] = saved[2 * n:2 * n + m]
-        filt[:] = saved[2 * n + m:]
+        take(q, saved, 0)
+        take(v, saved, n)
+        take(slip, saved, 2 * n)
+        take(filt, saved, 2 * n + m)
     return t_reached, status, detail
 
 
-@njit(cache=True)
+@kernel
 def advance_with_outputs(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work, aux, out):
     """advance_state, then the outputs at t_end into `out` (left alone on a failure)."""
     t_reached, status, detail = advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work)
@@ -792,23 +848,26 @@ def unpack_mats(fb, ib, sp):
 
 
 N_Q = 44  # coordinates (topology.N)
-WORK_SIZE = N_Q * N_Q + 2 * 144 + 2  # the stepper's work buffer: S (N_Q×N_Q), Kc, Cc (4×6×6), info
+# the stepper's work buffer: its state S (N_Q×N_Q), Kc, Cc (4×6×6), info, then scratch that
+# is not state (ros2_advance's vectors, advance_state's copy of the state: friction elements ≤ N_Q)
+WORK_STATE = N_Q * N_Q + 2 * 144 + 2
+WORK_SIZE = WORK_STATE + 13 * N_Q + 48 + N_FILTER
 N_ACC_ROWS = 12  # accelerations the outputs need (simulator.output_aux)
 
 
 @njit(cache=True)
 def unpack_work(wb):
-    """The stepper's work tuple (S, Kc, Cc, info) as views of its buffer."""
+    """The stepper's work tuple (S, Kc, Cc, info, scratch) as views of its buffer."""
     n = N_Q
     o = n * n
     S = wb[0:o].reshape((n, n))
     Kc = wb[o:o + 144].reshape((4, 6, 6))
     Cc = wb[o + 144:o + 288].reshape((4, 6, 6))
     info = wb[o + 288:o + 290]
-    return S, Kc, Cc, info
+    return S, Kc, Cc, info, wb[WORK_STATE:]
 
 
-AUX_SIZE = N_Q * N_Q + 8 + N_REPORTED * (N_Q + 8 + 8 + 3) + 4 + 2 * N_Q + 24 + N_REPORTED
+AUX_SIZE = N_Q * N_Q + 8 + N_REPORTED * (N_Q + 8 + 8 + 3) + 4 + 2 * N_Q + 48 + N_REPORTED
 
 
 @njit(cache=True)
@@ -828,7 +887,7 @@ def unpack_aux(ab, acc_rows):
     o += 3 * m
     sc = ab[o:o + 4]
     o += 4
-    return Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, ab[o:o + 2 * n + 24 + m]
+    return Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, ab[o:o + 2 * n + 48 + m]
 
 
 @njit(cache=True)
@@ -844,7 +903,7 @@ def state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp):
             return False
     n = sp[0, 1] - 1
     return (n == N_Q and q.shape[0] == n and v.shape[0] == n and inputs.shape[0] == 40
-            and slip.shape[0] == sp[15, 1] and filt.shape[0] == N_FILTER)
+            and slip.shape[0] == sp[15, 1] and slip.shape[0] <= N_Q and filt.shape[0] == N_FILTER)
 
 
 @njit(cache=True)
@@ -1019,7 +1078,34 @@ def _publish_outputs_c(table_address):
     return publish_outputs(*_table_arrays(table_address))
 
 
+def _advance_c(t_end, table_address):
+    """Simulator.advance on the arrays of a table (the Simulator's own): step_packed from
+    clock[0] to t_end (s) with the solver step and Jacobian reuse of ctl, the outputs there
+    into `out`; on success clock[0] = the time reached. Writes status, detail and that time
+    into ctl (STATUS_UNFINISHED if the compiled code raised); 1 when the step succeeded.
+    The C signature: int32_t (double, void*)."""
+    ctl, clock, q, v, inputs, _, _, _, slip, filt, fb, ib, sp, wb, ab, acc_rows, out, _, _, _ = \
+        _table_arrays(table_address)
+    ctl[CTL_STATUS] = STATUS_UNFINISHED
+    t, status, detail = step_packed(q, v, clock[0], t_end, ctl[CTL_STEP], int(ctl[CTL_REUSE]), inputs, slip, filt,
+                                    fb, ib, sp, wb, ab, acc_rows, out)
+    if status == STATUS_OK:
+        clock[0] = t
+    ctl[CTL_STATUS], ctl[CTL_DETAIL], ctl[CTL_TIME] = status, detail, t
+    return 1 if status == STATUS_OK else 0
+
+
+def _accept_c(n, table_address):
+    """Simulator.set_input_values on the arrays of a table: accept_inputs of values[0:n] (n is
+    24 or 40) at the time clock[0]; returns its result (−1, or the refused input's index).
+    The C signature: int32_t (int32_t, void*)."""
+    _, clock, _, _, inputs, previous, t_inputs, limits, _, _, _, _, _, _, _, _, _, values, _, _ = \
+        _table_arrays(table_address)
+    return accept_inputs(values[0:n], inputs, previous, clock[0], t_inputs, limits)
+
+
 _CALLBACKS = []
+_SIMULATOR_CALLBACKS = []
 
 
 def c_callbacks():
@@ -1030,6 +1116,17 @@ def c_callbacks():
         _CALLBACKS.extend((cfunc(types.int32(types.float64, types.float64, types.voidptr), cache=True)(
             _communication_step_c), cfunc(types.int32(types.voidptr), cache=True)(_publish_outputs_c)))
     return tuple(_CALLBACKS)
+
+
+def simulator_callbacks():
+    """(advance, accept): numba C callbacks (CFunc) of _advance_c and _accept_c, compiled or
+    loaded at the first call, through which the Simulator steps and takes inputs in one
+    ctypes call each (a dispatcher call unboxes every array argument: step_packed's 16 cost
+    ≈ 3 µs of Python per step)."""
+    if not _SIMULATOR_CALLBACKS:
+        _SIMULATOR_CALLBACKS.extend((cfunc(types.int32(types.float64, types.voidptr), cache=True)(_advance_c),
+                                     cfunc(types.int32(types.int32, types.voidptr), cache=True)(_accept_c)))
+    return tuple(_SIMULATOR_CALLBACKS)
 
 
 def fill_table(table, arrays):

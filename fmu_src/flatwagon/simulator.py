@@ -33,16 +33,58 @@ class InputError(ValueError):
     """A track input refused (non-finite or beyond its limit): the message names it."""
 
 
+class _StateArray:
+    """A state array of the Simulator that its compiled step holds by address: assigning to
+    it copies into the array (ValueError if the length differs), so the step sees it."""
+
+    def __set_name__(self, owner, name):
+        self.name, self.attr = name, "_" + name
+
+    def __get__(self, sim, owner=None):
+        return self if sim is None else getattr(sim, self.attr)
+
+    def __set__(self, sim, value):
+        now, new = getattr(sim, self.attr), np.asarray(value, float)
+        if new.shape != now.shape:
+            raise ValueError(f"Simulator.{self.name} takes {now.size} values, not {new.size}")
+        now[:] = new
+
+
 class Simulator:
     """The model stepped in time. Inputs are held in one flat array (TrackInput layout);
     outputs are computed at the end of every `advance` (no direct feedthrough)."""
 
+    q, v, slip, filters = _StateArray(), _StateArray(), _StateArray(), _StateArray()
+
     def __init__(self, params: Parameters | WagonModel | None = None, track: TrackInput | None = None):
         self.model = params if isinstance(params, WagonModel) else WagonModel(params)
+        # the compiled step's control array (kernels.CTL_*): solver step and reuse, outcome
+        self._ctl = np.zeros(9)
         self.step = self.model.params["solver.step"]
         self.reuse = int(round(self.model.params["solver.jacobian_reuse"]))
         self._aux, self._acc_rows = output_aux(self.model)
+        self._table = np.zeros(kn.TABLE_SIZE, np.int64)
+        self._table_address = self._table.ctypes.data
+        self._advance, self._accept = (f.ctypes for f in kn.simulator_callbacks())
         self.reset(track)
+
+    @property
+    def step(self) -> float:
+        """The solver's internal step (s), solver.step."""
+        return float(self._ctl[kn.CTL_STEP])
+
+    @step.setter
+    def step(self, h: float):
+        self._ctl[kn.CTL_STEP] = h
+
+    @property
+    def reuse(self) -> int:
+        """Steps an iteration matrix is used for, solver.jacobian_reuse."""
+        return int(self._ctl[kn.CTL_REUSE])
+
+    @reuse.setter
+    def reuse(self, n: int):
+        self._ctl[kn.CTL_REUSE] = n
 
     # -- state ----------------------------------------------------------------------------
     @property
@@ -56,22 +98,29 @@ class Simulator:
 
     def reset(self, track: TrackInput | None = None):
         """Time 0 at the equilibrium for `track` (default: straight, perfect track)."""
+        self._tabled = None           # the arrays of the compiled calls' table, filled below
         self._clock = np.zeros(1)
         self.inputs = np.zeros(40)
         self._previous = np.zeros(40)
         self._t_inputs = np.zeros(1)
+        self._given = np.zeros(40)    # the values set_input_values was given
         self.out = np.empty(kn.N_OUTPUTS)
         self.set_inputs(track or TrackInput())
         self._inputs_new = False     # inputs set since the last communication point
-        self.q = self.model.equilibrium(self.track)
-        self.v = np.zeros(N)
+        self._q = self.model.equilibrium(self.track)
+        self._v = np.zeros(N)
         # friction elements relaxed at the equilibrium; filters settled on it
-        self.slip = self.model.friction_deformation(self.q, self.track)
-        self.filters = np.zeros(kn.N_FILTER)
+        self._slip = self.model.friction_deformation(self.q, self.track)
+        self._filters = np.zeros(kn.N_FILTER)
         x = np.empty(3)
         kn.filter_inputs(self.q, self.v, self.inputs[0:8], self.model.mats, x)
         self.filters[2:4] = x[1]
         self._new_workspace()
+        # the arrays advance's compiled step works on (a SharedStep's table without its buffer)
+        self._tabled = (self._ctl, self._clock, self.q, self.v, self.inputs, self._previous, self._t_inputs,
+                        TrackInput.LIMITS, self.slip, self.filters, *self.model.packed, self._work, self._aux,
+                        self._acc_rows, self.out, self._given, np.zeros(1, np.int64), np.zeros(5, np.int32))
+        kn.fill_table(self._table, self._tabled)
         self._compute_outputs()
 
     def _new_workspace(self):
@@ -99,10 +148,15 @@ class Simulator:
     def set_input_values(self, values):
         """As set_inputs, from 24 values (curvature[4], superelevation[4], eta_v 4×2, eta_h 4×2; wheelset-major, left then right)
         or 40 (and eta_v_rate, eta_h_rate) in the TrackInput layout."""
-        values = np.asarray(values, float)
-        bad = kn.accept_inputs(values, self.inputs, self._previous, self.t, self._t_inputs, TrackInput.LIMITS)
+        n = len(values)
+        if n != 24 and n != 40:
+            raise InputError(f"set_input_values takes 24 or 40 track input values, not {n}")
+        given = self._given
+        given[:n] = values
+        bad = self._accept(n, self._table_address) if self._tabled is not None else kn.accept_inputs(
+            given[:n], self.inputs, self._previous, self.t, self._t_inputs, TrackInput.LIMITS)
         if bad >= 0:
-            raise InputError(self._refusal(values, bad))
+            raise InputError(self._refusal(given[:n], bad))
         self._inputs_new = True
 
     def _refusal(self, values, bad):
@@ -114,11 +168,15 @@ class Simulator:
     def advance(self, t_end: float):
         """Integrate to t_end (s) and compute the outputs there. On divergence the state,
         inputs and outputs stay those of the last good communication point."""
-        if not t_end >= self.t:
+        if not t_end >= self._clock[0]:
             raise ValueError(f"t_end = {t_end!r} is before the current time {self.t!r}")
-        self._finish(*kn.step_packed(self.q, self.v, self.t, float(t_end), self.step, self.reuse, self.inputs,
-                                     self.slip, self.filters, *self.model.packed, self._work, self._aux,
-                                     self._acc_rows, self.out))
+        if self._advance(float(t_end), self._table_address):
+            self._inputs_new = False
+            return
+        ctl = self._ctl
+        if ctl[kn.CTL_STATUS] == kn.STATUS_UNFINISHED:
+            raise RuntimeError("the compiled step raised (numba printed the error on stderr)")
+        self._finish(float(ctl[kn.CTL_TIME]), int(ctl[kn.CTL_STATUS]), int(ctl[kn.CTL_DETAIL]))
 
     def publish(self, values, index, lo: int, flags):
         """The outputs of the state now, computed afresh (after SharedStep steps `out` is
@@ -152,7 +210,12 @@ class Simulator:
     # state entries: name -> (attribute, dtype)
     STATE = {"q": ("q", float), "v": ("v", float), "slip": ("slip", float), "filters": ("filters", float),
              "inputs": ("inputs", float), "previous_inputs": ("_previous", float),
-             "work": ("_work", float)}
+             "work": ("_work_state", float)}
+
+    @property
+    def _work_state(self):
+        """The part of the stepper's work buffer that is state (the rest is scratch)."""
+        return self._work[:kn.WORK_STATE]
 
     def get_state(self) -> dict:
         """Complete internal state as JSON-able data (bit-identical restore): time, coordinates
@@ -291,7 +354,7 @@ def output_aux(model: WagonModel):
                           (model.E @ model.c_rate)[rows].ravel(), model.k_el[rows], model.c_el[rows],
                           [float(friction.get(r, -1)) for r in rows],
                           [model.speed, p["gravity"], (tb - f) / (1 + f * tb), p["wagon.half_base"]],
-                          np.zeros(2 * N + 24 + kn.N_REPORTED)])
+                          np.zeros(2 * N + 48 + kn.N_REPORTED)])
     assert buf.size == kn.AUX_SIZE and acc_rows.size == kn.N_ACC_ROWS
     return buf, acc_rows
 
