@@ -229,3 +229,63 @@ def test_shared_step_refuses_a_buffer_that_does_not_fit_and_reports_a_compiled_f
         step.outcome()
     assert printed == ["shared_step: an array's size does not match the model"]
     assert sim.get_state() == state
+
+
+def test_the_python_api_step_is_the_kernels_step_and_its_state_assigns_in_place():
+    """Simulator.advance / set_input_values (one C callback each, on the Simulator's table)
+    give what the compiled kernels give when called with the arrays directly, bit for bit;
+    assigning a state array copies into the array the callbacks hold, and a wrong length or
+    a wrong number of input values is refused with what was expected."""
+    p = Parameters({"cargo.shift_y": 0.1, "speed": 50.0})
+    sim, ref = Simulator(p), Simulator(p)
+    q, v, slip, filt = ref.q.copy(), ref.v.copy(), ref.slip.copy(), ref.filters.copy()
+    inputs, previous, t_inputs = ref.inputs.copy(), ref._previous.copy(), ref._t_inputs.copy()
+    work, out = ref._work.copy(), np.empty(kn.N_OUTPUTS)
+    rng = np.random.default_rng(5)
+    f, phase = rng.uniform(1, 8, 16), rng.uniform(0, 2 * np.pi, 16)
+    h, t = 1e-3, 0.0
+    for k in range(30):
+        row = np.concatenate([np.zeros(8), 1e-3 * np.sin(2 * np.pi * f * k * h + phase)])
+        sim.set_input_values(row.tolist())
+        assert kn.accept_inputs(row, inputs, previous, t, t_inputs, TrackInput.LIMITS) == -1
+        sim.advance(t + h)
+        t_reached, status, _ = kn.step_packed(q, v, t, t + h, sim.step, sim.reuse, inputs, slip, filt,
+                                              *sim.model.packed, work, sim._aux, sim._acc_rows, out)
+        assert status == kn.STATUS_OK and t_reached == sim.t == t + h
+        t = t_reached
+    np.testing.assert_array_equal(sim.q, q)
+    np.testing.assert_array_equal(sim.v, v)
+    np.testing.assert_array_equal(sim.output_vector(), out)
+
+    held, moved = sim.q, q.copy()
+    moved[1] += 1e-4                       # the body 0.1 mm to the left
+    sim.q = moved                          # assignment copies into the array the step holds
+    assert sim.q is held and sim.q[1] == moved[1]
+    sim.advance(t + h)
+    kn.step_packed(q, v, t, t + h, sim.step, sim.reuse, inputs, slip, filt, *sim.model.packed, work, sim._aux,
+                   sim._acc_rows, out)
+    assert sim.q[1] - q[1] > 0.9e-4        # the step started from the assigned state
+    with pytest.raises(ValueError, match=rf"Simulator.slip takes {sim.slip.size} values, not 3"):
+        sim.slip = np.zeros(3)
+    with pytest.raises(InputError, match="takes 24 or 40 track input values, not 23"):
+        sim.set_input_values(np.zeros(23))
+
+
+def test_shared_step_keeps_its_table_alive():
+    """The table's address is what the callbacks read: a SharedStep made with a table nobody
+    else holds keeps it, so that memory reused after the caller dropped it changes nothing."""
+    import gc
+    p = Parameters({"cargo.shift_y": 0.1})
+    want, got = Simulator(p), Simulator(p)
+    values, flags = np.zeros(24 + kn.N_OUTPUTS), np.zeros(5, np.int32)
+    step = SharedStep(got, values, 24, np.arange(kn.N_OUTPUTS), 24, flags, np.zeros(kn.TABLE_SIZE, np.int64),
+                      0.0, 60.0)
+    gc.collect()
+    litter = [np.full(kn.TABLE_SIZE, -1, np.int64) for _ in range(100)]   # would take a freed table's memory
+    for k in range(5):
+        want.advance((k + 1) * 1e-3)
+        step.take(k * 1e-3, 1e-3)
+        assert step.outcome() is None
+    step.publish()
+    np.testing.assert_array_equal(values[24:], want.output_vector())
+    assert len(litter) == 100

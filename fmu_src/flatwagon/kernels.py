@@ -47,7 +47,8 @@ BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get
 
 # The step's kernels neither allocate nor return arrays, so they are compiled without numba's
 # reference counting: its increments and decrements of every array argument and tuple item
-# took 17 % of a step (perf).
+# took 17 % of a step (perf). The helpers that return views (unpack_*) are inlined into their
+# callers instead, so that each caller counts references as it is compiled to.
 kernel = njit(cache=True, _nrt=False)
 
 
@@ -136,11 +137,11 @@ def wheelset_contact(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w):
 
 @kernel
 def csr_matvec_sub(ptr, idx, val, x, out):
-    """out −= A x for A in CSR form."""
+    """out −= A x for A in CSR form (indices unsigned, as in lu_solve)."""
     for a in range(ptr.shape[0] - 1):
         acc = 0.0
         for k in range(ptr[a], ptr[a + 1]):
-            acc += val[k] * x[idx[k]]
+            acc += val[k] * x[np.uint64(idx[k])]
         out[a] -= acc
 
 
@@ -433,13 +434,14 @@ def lu_factor(A, order, nb_ptr, nb_idx):
     are the coordinates coupled to the t-th pivot (fill included) that are eliminated after it.
     The pattern comes from model.elimination_pattern (minimum degree, computed once). The
     iteration matrix M + γτC + γ²τ²K is dominated by the positive definite mass matrix, so
-    no pivoting is needed."""
+    no pivoting is needed. The diagonal keeps the pivots' reciprocals (lu_solve multiplies)."""
     for t in range(order.shape[0]):
         k = order[t]
-        d = A[k, k]
+        d = 1.0 / A[k, k]
+        A[k, k] = d
         for a in range(nb_ptr[t], nb_ptr[t + 1]):
             i = nb_idx[a]
-            lik = A[i, k] / d
+            lik = A[i, k] * d
             A[i, k] = lik
             if lik != 0.0:
                 for b in range(nb_ptr[t], nb_ptr[t + 1]):
@@ -449,21 +451,22 @@ def lu_factor(A, order, nb_ptr, nb_idx):
 
 @kernel
 def lu_solve(LU, order, nb_ptr, nb_idx, b):
-    """Solve with the factors of lu_factor, in place."""
+    """Solve with the factors of lu_factor, in place. The indices are taken as unsigned: a
+    signed one costs a test for a negative index (Python's wraparound) at every access."""
     n = order.shape[0]
     for t in range(n):
-        k = order[t]
+        k = np.uint64(order[t])
         bk = b[k]
         for a in range(nb_ptr[t], nb_ptr[t + 1]):
-            i = nb_idx[a]
+            i = np.uint64(nb_idx[a])
             b[i] -= LU[i, k] * bk
     for t in range(n - 1, -1, -1):
-        k = order[t]
+        k = np.uint64(order[t])
         acc = b[k]
         for a in range(nb_ptr[t], nb_ptr[t + 1]):
-            j = nb_idx[a]
+            j = np.uint64(nb_idx[a])
             acc -= LU[k, j] * b[j]
-        b[k] = acc / LU[k, k]
+        b[k] = acc * LU[k, k]
 
 
 @kernel
@@ -760,7 +763,7 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     out[66] = FILTER_OMEGA * (filt[4] - filt[5]) + g
 
 
-@njit(cache=True)
+@kernel
 def accept_inputs(new, inputs, previous, t, t_inputs, limits):
     """Take new track inputs: 40 values (rates given) or 24 (curvature, superelevation, eta_v,
     eta_h; the rates are the backward difference from the inputs held so far over the time
@@ -771,7 +774,7 @@ def accept_inputs(new, inputs, previous, t, t_inputs, limits):
     for k in range(n_new):
         if not abs(new[k]) <= limits[k]:
             return k
-    previous[:] = inputs
+    put(previous, 0, inputs)
     for k in range(n_new):
         inputs[k] = new[k]
     if n_new == 24:
@@ -781,7 +784,7 @@ def accept_inputs(new, inputs, previous, t, t_inputs, limits):
                 inputs[24 + k] = (new[8 + k] - previous[8 + k]) / dt
             for k in range(24, 40):
                 if not abs(inputs[k]) <= limits[k]:
-                    inputs[:] = previous
+                    put(inputs, 0, previous)
                     return k
     t_inputs[0] = t
     return -1
@@ -826,17 +829,17 @@ MAT_KINDS = (I1, I1, F1, I1, I1, F1, I1, I1, F1, F1, F2, I1, I1, F1, F2, F1, F1,
              I1, I1, F1, F2, F1)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _view(buf, sp, k):
     return buf[sp[k, 0]:sp[k, 0] + sp[k, 1]]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _view2(buf, sp, k):
     return buf[sp[k, 0]:sp[k, 0] + sp[k, 1]].reshape((sp[k, 2], sp[k, 3]))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def unpack_mats(fb, ib, sp):
     """The `mats` tuple (see the module docstring) from the buffers of model.WagonModel.packed."""
     return (_view(ib, sp, 0), _view(ib, sp, 1), _view(fb, sp, 2), _view(ib, sp, 3), _view(ib, sp, 4),
@@ -855,7 +858,7 @@ WORK_SIZE = WORK_STATE + 13 * N_Q + 48 + N_FILTER
 N_ACC_ROWS = 12  # accelerations the outputs need (simulator.output_aux)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def unpack_work(wb):
     """The stepper's work tuple (S, Kc, Cc, info, scratch) as views of its buffer."""
     n = N_Q
@@ -870,7 +873,7 @@ def unpack_work(wb):
 AUX_SIZE = N_Q * N_Q + 8 + N_REPORTED * (N_Q + 8 + 8 + 3) + 4 + 2 * N_Q + 48 + N_REPORTED
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def unpack_aux(ab, acc_rows):
     """The output_vector aux tuple as views of its buffer (layout of simulator.output_aux)."""
     n, m = N_Q, N_REPORTED
@@ -890,7 +893,7 @@ def unpack_aux(ab, acc_rows):
     return Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, ab[o:o + 2 * n + 48 + m]
 
 
-@njit(cache=True)
+@kernel
 def state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp):
     """Whether the state's arrays have the size the packed model implies (the kernels index
     them without bounds checks): q, v of n = len(M.indptr) − 1, 40 inputs, a slip per friction
@@ -906,7 +909,7 @@ def state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp):
             and slip.shape[0] == sp[15, 1] and slip.shape[0] <= N_Q and filt.shape[0] == N_FILTER)
 
 
-@njit(cache=True)
+@kernel
 def sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
     """state_sizes_match, and the aux buffer, its acceleration rows and the outputs as well."""
     if not state_sizes_match(q, v, inputs, slip, filt, fb, ib, sp):
@@ -920,7 +923,7 @@ def sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
     return True
 
 
-@njit(cache=True)
+@kernel
 def step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, out):
     """advance_with_outputs on the flat buffers; ValueError when a size does not match."""
     if not sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out) or wb.shape[0] != WORK_SIZE:
@@ -929,7 +932,7 @@ def step_packed(q, v, t, t_end, h, reuse, inputs, slip, filt, fb, ib, sp, wb, ab
                                 unpack_work(wb), unpack_aux(ab, acc_rows), out)
 
 
-@njit(cache=True)
+@kernel
 def outputs_packed(q, v, t, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
     """output_vector at the held inputs, on the flat buffers; ValueError when a size does not match."""
     if not sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
@@ -938,7 +941,7 @@ def outputs_packed(q, v, t, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
                   slip, filt, unpack_mats(fb, ib, sp), unpack_aux(ab, acc_rows), out)
 
 
-@njit(cache=True)
+@kernel
 def publish(out, index, values, lo, flags):
     """The outputs into an FMU's shared value buffer, values[lo + k] = out[index[k]], and
     flags[0] (ready) = 1 when they are all finite, else 0 (status_bridge.c then asks Python);
@@ -953,7 +956,7 @@ def publish(out, index, values, lo, flags):
     flags[4] = 0
 
 
-@njit(cache=True)
+@kernel
 def shared_step(q, v, t, t_end, h, reuse, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp, wb, values,
                 n_in, flags):
     """One FMU communication step on the slave's shared value buffer: when flags[1] (inputs
@@ -988,7 +991,7 @@ TABLE_DTYPES = (np.float64, np.float64, np.float64, np.float64, np.float64, np.f
 TABLE_SIZE = 2 * len(TABLE_DTYPES)
 
 
-@njit(cache=True)
+@kernel
 def communication_step(current_time, h, ctl, clock, q, v, inputs, previous, t_inputs, limits, slip, filt, fb,
                        ib, sp, wb, ab, acc_rows, out, values, index, flags):
     """One FMU communication step from the host's time current_time (s) over h (s), on the
@@ -1019,12 +1022,12 @@ def communication_step(current_time, h, ctl, clock, q, v, inputs, previous, t_in
         if status == STATUS_OK:
             clock[0] = t_reached
         elif status != STATUS_INPUT and taken:
-            inputs[:] = previous
+            put(inputs, 0, previous)
     ctl[CTL_STATUS], ctl[CTL_DETAIL], ctl[CTL_TIME] = status, detail, t_reached
     return status
 
 
-@njit(cache=True)
+@kernel
 def publish_outputs(ctl, clock, q, v, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp, wb, ab, acc_rows,
                     out, values, index, flags):
     """The outputs of the state now (output_vector at the held inputs) into `out` and

@@ -268,8 +268,8 @@ class SharedStep:
     callback (the table's address as its argument; `publish` from Python) computes them,
     writes output index[k] into values[lo + k] and sets flags[0] = whether they are all
     finite, flags[4] = 0. The simulator's `out` is that of the last publish.
-    `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps the
-    arrays it names alive (Simulator.reset makes new ones: then make a new SharedStep).
+    `table` (int64, kernels.TABLE_SIZE) is the caller's, filled here; this object keeps it and
+    the arrays it names alive (Simulator.reset makes new ones: then make a new SharedStep).
     `t0` (s) is the host's time of model time 0, `max_step` (s) the longest communication
     step taken. ValueError when the buffer's layout does not hold (the compiled code indexes
     it without bounds checks)."""
@@ -288,6 +288,7 @@ class SharedStep:
                         TrackInput.LIMITS, sim.slip, sim.filters, *sim.model.packed, sim._work, sim._aux,
                         sim._acc_rows, sim.out, values, self._index, flags)
         kn.fill_table(table, self._arrays)
+        self._table = table          # held: the callbacks read it at its address
         self._table_address = table.ctypes.data
         self._step, self._publish = kn.c_callbacks()
 
