@@ -15,7 +15,7 @@ import sys
 
 import numpy as np
 
-from flatwagon import Parameters, TrackInput
+from flatwagon import Parameters
 from flatwagon.simulator import Simulator
 from flatwagon.track import Track, TrackLayout
 

@@ -10,7 +10,6 @@ import json
 import math
 import subprocess
 import sys
-import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -24,7 +23,7 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
 
 from flatwagon import TABLE, Parameters, TrackInput
 from flatwagon.simulator import OUTPUT_NAMES, Simulator
-from flatwagon_harness.build import REFERENCE_XML, build_fmu, check_reference
+from flatwagon_harness.build import REFERENCE_XML, check_reference
 
 REPO = Path(__file__).resolve().parent.parent
 H = 1e-3

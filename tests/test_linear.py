@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 from flatwagon import linear as L
-from flatwagon.model import WagonModel
 from flatwagon.parameters import Parameters
 from flatwagon.topology import COORDINATE_NAMES, N
 

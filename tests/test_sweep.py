@@ -7,7 +7,7 @@ import pytest
 
 from flatwagon_harness import cli
 from flatwagon_harness.sweep import (SUMMARY_KEYS, SweepError, apply_point, dump_toml, expected_duration, load_sweep,
-                                     parse_sweep, read_table, run_sweep)
+                                     parse_sweep, read_table)
 
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((REPO / "harness" / "sweeps").glob("*.toml"))

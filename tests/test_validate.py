@@ -3,8 +3,6 @@ from __future__ import annotations
 
 import shutil
 
-import pytest
-
 from flatwagon_harness import cli
 from flatwagon_harness.validation import REFERENCE_DIR
 

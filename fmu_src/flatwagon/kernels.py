@@ -48,8 +48,10 @@ BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get
 # The step's kernels neither allocate nor return arrays, so they are compiled without numba's
 # reference counting: its increments and decrements of every array argument and tuple item
 # took 17 % of a step (perf). The helpers that return views (unpack_*) are inlined into their
-# callers instead, so that each caller counts references as it is compiled to.
-kernel = njit(cache=True, _nrt=False)
+# callers instead, so that each caller counts references as it is compiled to. a·b + c may be
+# fused into one multiply-add ('contract', the one fast-math licence taken: no reassociation,
+# NaN and infinity kept), which shortens the LU solves' and sparse products' dependency chains.
+kernel = njit(cache=True, _nrt=False, fastmath={'contract'})
 
 
 @kernel

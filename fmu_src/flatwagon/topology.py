@@ -297,8 +297,7 @@ class Layout:
 
     def _elements(self):
         p = self.p
-        l_g, b, b1, b2 = (p["securing.half_spacing"], p["suspension.half_spacing"],
-                          p["suspension.half_spacing"], p["wheel.half_contact_spacing"])
+        l_g, b, b1 = p["securing.half_spacing"], p["suspension.half_spacing"], p["suspension.half_spacing"]
         hb, hw, r = p["body.height"], p["body.height_above_springs"], p["wheel.radius"]
         Ax, Ay = p["cargo.shift_x"], p["cargo.shift_y"]
         chi = p["track.dissipation"]
