@@ -1,9 +1,10 @@
 """Sweep throughput: simulated seconds per worker-second against a single run's real-time factor.
 
 Runs the headline study (harness/study.py, `flatwagon demo`: 135 runs of 13-24 s simulated)
-through harness/sweep.py on a LocalCluster of W worker processes (default 2), after one run of
-its middle point in this process (warm: FMU unpacked, kernels loaded) for the single-run
-real-time factor. Prints the sweep's wall time, its simulated seconds per worker-second, the
+through harness/sweep.py on a LocalCluster of W worker processes (default 2), with one run of
+its middle point in this process (warm: FMU unpacked, kernels loaded) before and one after the
+sweep for the single-run real-time factor (the better of the two counts: on a machine whose
+speed drifts, the stricter reference). Prints the sweep's wall time, its simulated seconds per worker-second, the
 single run's real-time factor and their ratio, the sweep efficiency (target of issue 10:
 >= 0.8; headline study <= 90 s wall on 2 cores). Before and after the sweep it measures what
 the machine gives W processes at once: the throughput of W concurrent copies of a CPU-bound
@@ -87,10 +88,13 @@ def main(argv):
     middle = sweep.scenario_dict(sweep.points[len(sweep.points) // 2])
     scenario = parse_scenario(middle, source="middle point", base_dir=str(sweep.base_dir))
     run_fmu(fmu, parse_scenario({**middle, "run": {**middle["run"], "distance": 5.0}}, source="warm-up"))
-    t0 = time.perf_counter()
-    single = run_fmu(fmu, scenario)
-    single_wall = time.perf_counter() - t0
-    single_rtf = single.time[-1] / single_wall
+
+    def single_run():
+        t0 = time.perf_counter()
+        single = run_fmu(fmu, scenario)
+        return single.time[-1], single.time[-1] / (time.perf_counter() - t0)
+
+    single_time, rtf_before = single_run()
 
     scaling_before = cpu_scaling(workers)
     with tempfile.TemporaryDirectory(prefix="bench_sweep_") as out:
@@ -98,6 +102,8 @@ def main(argv):
         rows = run_sweep(sweep, fmu, out=out, workers=workers, progress=False)
         wall = time.perf_counter() - t0
     scaling = 0.5 * (scaling_before + cpu_scaling(workers))
+    _, rtf_after = single_run()
+    single_rtf = max(rtf_before, rtf_after)      # the machine's faster moment: the stricter reference
     ok = [r for r in rows if r["status"] == "ok"]
     simulated = sum(r.get("simulated_time_s") or 0.0 for r in rows)
     in_runs = sum(r.get("wall_time_s") or 0.0 for r in rows)
@@ -112,8 +118,8 @@ def main(argv):
     say("|---|---|")
     say(f"| sweep wall time | {wall:.1f} s ({simulated:.0f} s simulated) |")
     say(f"| simulated seconds per worker-second | {per_worker:.2f} |")
-    say(f"| single run (middle point, {single.time[-1]:.1f} s simulated, warm process): real-time factor | "
-        f"{single_rtf:.2f} |")
+    say(f"| single run (middle point, {single_time:.1f} s simulated, warm process): real-time factor, the "
+        f"better of before and after the sweep | {single_rtf:.2f} ({rtf_before:.2f} before, {rtf_after:.2f} after) |")
     say(f"| sweep efficiency = the two above | {per_worker / single_rtf:.2f} (target >= 0.8) |")
     say(f"| time inside the runs / worker time | {in_runs / (wall * workers):.2f} |")
     say(f"| the machine: {workers} concurrent CPU-bound loops / 1, before and after the sweep (mean) | "
