@@ -48,10 +48,11 @@ BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get
 # The step's kernels neither allocate nor return arrays, so they are compiled without numba's
 # reference counting: its increments and decrements of every array argument and tuple item
 # took 17 % of a step (perf). The helpers that return views (unpack_*) are inlined into their
-# callers instead, so that each caller counts references as it is compiled to. a·b + c may be
-# fused into one multiply-add ('contract', the one fast-math licence taken: no reassociation,
-# NaN and infinity kept), which shortens the LU solves' and sparse products' dependency chains.
-kernel = njit(cache=True, _nrt=False, fastmath={'contract'})
+# callers instead, so that each caller counts references as it is compiled to. No fast-math
+# licence, not even fusing a·b + c: where LLVM fuses depends on what it inlined, which differs
+# between call paths (and between a cold compile and one that links cached callees), and the
+# FMU's step must equal the Python API's bit for bit.
+kernel = njit(cache=True, _nrt=False)
 
 
 @kernel
