@@ -98,29 +98,29 @@ class Simulator:
 
     def reset(self, track: TrackInput | None = None):
         """Time 0 at the equilibrium for `track` (default: straight, perfect track)."""
-        self._tabled = None           # the arrays of the compiled calls' table, filled below
         self._clock = np.zeros(1)
         self.inputs = np.zeros(40)
         self._previous = np.zeros(40)
         self._t_inputs = np.zeros(1)
         self._given = np.zeros(40)    # the values set_input_values was given
         self.out = np.empty(kn.N_OUTPUTS)
-        self.set_inputs(track or TrackInput())
-        self._inputs_new = False     # inputs set since the last communication point
-        self._q = self.model.equilibrium(self.track)
-        self._v = np.zeros(N)
-        # friction elements relaxed at the equilibrium; filters settled on it
-        self._slip = self.model.friction_deformation(self.q, self.track)
-        self._filters = np.zeros(kn.N_FILTER)
-        x = np.empty(3)
-        kn.filter_inputs(self.q, self.v, self.inputs[0:8], self.model.mats, x)
-        self.filters[2:4] = x[1]
+        self._q, self._v = np.zeros(N), np.zeros(N)
+        self._slip, self._filters = np.zeros(len(self.model.friction_rows)), np.zeros(kn.N_FILTER)
         self._new_workspace()
-        # the arrays advance's compiled step works on (a SharedStep's table without its buffer)
+        # the arrays of the compiled calls of advance and set_input_values (a SharedStep's
+        # table without its value buffer)
         self._tabled = (self._ctl, self._clock, self.q, self.v, self.inputs, self._previous, self._t_inputs,
                         TrackInput.LIMITS, self.slip, self.filters, *self.model.packed, self._work, self._aux,
                         self._acc_rows, self.out, self._given, np.zeros(1, np.int64), np.zeros(5, np.int32))
         kn.fill_table(self._table, self._tabled)
+        self.set_inputs(track or TrackInput())
+        self._inputs_new = False     # inputs set since the last communication point
+        self.q = self.model.equilibrium(self.track)
+        # friction elements relaxed at the equilibrium; filters settled on it
+        self.slip = self.model.friction_deformation(self.q, self.track)
+        x = np.empty(3)
+        kn.filter_inputs(self.q, self.v, self.inputs[0:8], self.model.mats, x)
+        self.filters[2:4] = x[1]
         self._compute_outputs()
 
     def _new_workspace(self):
@@ -153,8 +153,7 @@ class Simulator:
             raise InputError(f"set_input_values takes 24 or 40 track input values, not {n}")
         given = self._given
         given[:n] = values
-        bad = self._accept(n, self._table_address) if self._tabled is not None else kn.accept_inputs(
-            given[:n], self.inputs, self._previous, self.t, self._t_inputs, TrackInput.LIMITS)
+        bad = self._accept(n, self._table_address)
         if bad >= 0:
             raise InputError(self._refusal(given[:n], bad))
         self._inputs_new = True
