@@ -564,7 +564,7 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
     v2, rq, f_in = scratch[6 * n:7 * n], scratch[7 * n:8 * n], scratch[8 * n:9 * n]
     x0, x1, x = scratch[9 * n:9 * n + 3], scratch[9 * n + 3:9 * n + 6], scratch[9 * n + 6:10 * n + 6]
     wheels = scratch[10 * n + 6:10 * n + 30].reshape((8, 3))
-    tmp = scratch[10 * n + 30:10 * n + 48]
+    tmp = scratch[10 * n + 30:ROS2_SCRATCH]
     Mp, Mi, Mv = mats[0], mats[1], mats[2]
     order, nb_ptr, nb_idx = mats[20], mats[21], mats[22]
     g = GAMMA
@@ -799,7 +799,7 @@ def advance_state(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, work):
     they were at t (the caller keeps the last good state without copying it)."""
     c, ev, eh, dev, deh = inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40]
     n, m = q.shape[0], slip.shape[0]
-    saved = work[4][10 * n + 48:]   # past ros2_advance's scratch
+    saved = work[4][ROS2_SCRATCH:]  # past ros2_advance's scratch
     put(saved, 0, q)
     put(saved, n, v)
     put(saved, 2 * n, slip)
@@ -857,7 +857,8 @@ N_Q = 44  # coordinates (topology.N)
 # the stepper's work buffer: its state S (N_Q×N_Q), Kc, Cc (4×6×6), info, then scratch that
 # is not state (ros2_advance's vectors, advance_state's copy of the state: friction elements ≤ N_Q)
 WORK_STATE = N_Q * N_Q + 2 * 144 + 2
-WORK_SIZE = WORK_STATE + 13 * N_Q + 48 + N_FILTER
+ROS2_SCRATCH = 10 * N_Q + 48   # ros2_advance's part of the scratch (n = N_Q)
+WORK_SIZE = WORK_STATE + ROS2_SCRATCH + 3 * N_Q + N_FILTER
 N_ACC_ROWS = 12  # accelerations the outputs need (simulator.output_aux)
 
 

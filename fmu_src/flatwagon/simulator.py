@@ -107,11 +107,9 @@ class Simulator:
         self._q, self._v = np.zeros(N), np.zeros(N)
         self._slip, self._filters = np.zeros(len(self.model.friction_rows)), np.zeros(kn.N_FILTER)
         self._new_workspace()
-        # the arrays of the compiled calls of advance and set_input_values (a SharedStep's
-        # table without its value buffer)
-        self._tabled = (self._ctl, self._clock, self.q, self.v, self.inputs, self._previous, self._t_inputs,
-                        TrackInput.LIMITS, self.slip, self.filters, *self.model.packed, self._work, self._aux,
-                        self._acc_rows, self.out, self._given, np.zeros(1, np.int64), np.zeros(5, np.int32))
+        # the compiled calls of advance and set_input_values (no FMU value buffer: index and
+        # flags unused)
+        self._tabled = self.table_arrays(self._ctl, self._given, np.zeros(1, np.int64), np.zeros(5, np.int32))
         kn.fill_table(self._table, self._tabled)
         self.set_inputs(track or TrackInput())
         self._inputs_new = False     # inputs set since the last communication point
@@ -122,6 +120,14 @@ class Simulator:
         kn.filter_inputs(self.q, self.v, self.inputs[0:8], self.model.mats, x)
         self.filters[2:4] = x[1]
         self._compute_outputs()
+
+    def table_arrays(self, ctl, values, index, flags) -> tuple:
+        """The arrays a table of the compiled calls names (kernels.fill_table), in their order:
+        the control array `ctl` (kernels.CTL_*), this simulator's state and model, and the
+        value buffer `values` with its output `index` and `flags`."""
+        return (ctl, self._clock, self.q, self.v, self.inputs, self._previous, self._t_inputs, TrackInput.LIMITS,
+                self.slip, self.filters, *self.model.packed, self._work, self._aux, self._acc_rows, self.out, values,
+                index, flags)
 
     def _new_workspace(self):
         """The stepper's memory: LU of the iteration matrix, contact blocks, [steps since
@@ -283,9 +289,7 @@ class SharedStep:
         self.sim, self.values, self.n_in = sim, values, n_in
         self.ctl = np.array([t0, max_step, sim.step, sim.reuse, n_in, lo, kn.STATUS_OK, 0, sim.t], float)
         self._index = np.ascontiguousarray(index, np.int64)
-        self._arrays = (self.ctl, sim._clock, sim.q, sim.v, sim.inputs, sim._previous, sim._t_inputs,
-                        TrackInput.LIMITS, sim.slip, sim.filters, *sim.model.packed, sim._work, sim._aux,
-                        sim._acc_rows, sim.out, values, self._index, flags)
+        self._arrays = sim.table_arrays(self.ctl, values, self._index, flags)
         kn.fill_table(table, self._arrays)
         self._table = table          # held: the callbacks read it at its address
         self._table_address = table.ctypes.data
