@@ -25,13 +25,15 @@ def shifted_model(shifted_params):
 
 # -- the built artefacts: one build per test session ------------------------------------------
 def _current(path, kind, needs_cache):
-    """`path` was built from the current sources with the default options (status bridge,
-    numba cache for FlatWagon): then the session may use it instead of building."""
+    """`path` was built lean (`flatwagon build --lean`: the tests run the FMUs in this Python;
+    the self-contained ones have tests and a build of their own, tests/test_fmu_portable.py)
+    from the current sources with the status bridge and, for FlatWagon, the numba cache:
+    then the session may use it instead of building."""
     import zipfile
 
-    from flatwagon_harness.fmu.build import build_hash, fmu_build_id
+    from flatwagon_harness.fmu.build import build_hash, fmu_build_id, is_self_contained
     try:
-        if fmu_build_id(path) != build_hash(kind):
+        if fmu_build_id(path) != build_hash(kind) or is_self_contained(path):
             return False
         names = zipfile.ZipFile(path).namelist()
     except (OSError, zipfile.BadZipFile):
@@ -43,8 +45,8 @@ def _current(path, kind, needs_cache):
 
 @pytest.fixture(scope="session")
 def built(tmp_path_factory):
-    """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu}: dist/ when built from the current
-    sources with the default options, else built once into a session temp folder (which
+    """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu}, lean: dist/ when built lean from the
+    current sources, else built once into a session temp folder (which
     FLATWAGON_TEST_REBUILD=1 forces)."""
     import os
     from pathlib import Path
@@ -75,3 +77,17 @@ def wagon_fmu(built):
 @pytest.fixture(scope="session")
 def track_fmu(built):
     return built["track"]
+
+
+@pytest.fixture(scope="session")
+def self_contained(wagon_fmu, tmp_path_factory):
+    """The session's FlatWagon.fmu with this Python inside (`flatwagon build`'s default), made once."""
+    from flatwagon_harness.fmu.build import FLATWAGON, make_self_contained
+    return make_self_contained(wagon_fmu, tmp_path_factory.mktemp("bundle") / "FlatWagon.fmu", FLATWAGON.runtime)
+
+
+@pytest.fixture(scope="session")
+def self_contained_track(track_fmu, tmp_path_factory):
+    """The session's TrackLayout.fmu with this Python inside (numpy and pythonfmu), made once."""
+    from flatwagon_harness.fmu.build import TRACKLAYOUT, make_self_contained
+    return make_self_contained(track_fmu, tmp_path_factory.mktemp("bundle") / "TrackLayout.fmu", TRACKLAYOUT.runtime)

@@ -19,22 +19,10 @@ BASE = {"run": {"speed_kmh": 80.0, "duration": 1.2, "start": 60.0},
                                {"type": "curve", "length": 60.0, "radius": 600.0, "cant": 0.1}]}}
 
 
-def fmu_build(path: Path):
-    """The build hash recorded in an FMU (as tests/test_scenarios.py reads it)."""
-    import zipfile
-    try:
-        return json.loads(zipfile.ZipFile(path).read("resources/flatwagon_build.json")).get("build")
-    except (OSError, KeyError, ValueError, zipfile.BadZipFile):
-        return None
-
-
 @pytest.fixture(scope="session")
-def fmu(tmp_path_factory):
-    from flatwagon_harness.fmu.build import build_fmu, build_hash
-    dist = REPO / "dist" / "FlatWagon.fmu"
-    if dist.is_file() and fmu_build(dist) == build_hash():
-        return dist
-    return build_fmu(tmp_path_factory.mktemp("fmu") / "FlatWagon.fmu")
+def fmu(wagon_fmu):
+    """The session's lean FlatWagon.fmu (tests/conftest.py: dist/'s when current, else built once)."""
+    return wagon_fmu
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)

@@ -61,6 +61,7 @@
 #include <Python.h>                  /* types only (PyConfig); defines _GNU_SOURCE: RTLD_DEFAULT, RTLD_NODELETE */
 #include <ctype.h>
 #include <dlfcn.h>
+#include <link.h>                    /* dl_iterate_phdr: the FMU carrying the shared runtime */
 #include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -282,17 +283,21 @@ static char* setting(const char* root, const char* name, const char* key)
 }
 
 /* the entries of `path` (':'-separated) in front of sys.path, as PYTHONPATH's would be (an
- * isolated configuration ignores pythonpath_env); called holding the GIL */
-static void prependPath(const char* path)
+ * isolated configuration ignores pythonpath_env), or at its end (`append`: after the host's
+ * own, each only once); called holding the GIL */
+static void insertPath(const char* path, int append)
 {
-    PYSYM(PySys_GetObject); PYSYM(PyUnicode_DecodeFSDefault); PYSYM(PyList_Insert); PYSYM(Py_DecRef);
+    PYSYM(PySys_GetObject); PYSYM(PyUnicode_DecodeFSDefault); PYSYM(PyList_Insert); PYSYM(PyList_Append);
+    PYSYM(PySequence_Contains); PYSYM(Py_DecRef);
     PyObject* list = PySys_GetObject_ ? PySys_GetObject_("path") : NULL;
-    if (!list || !PyUnicode_DecodeFSDefault_ || !PyList_Insert_ || !Py_DecRef_) return;
+    if (!list || !PyUnicode_DecodeFSDefault_ || !PyList_Insert_ || !PyList_Append_ || !PySequence_Contains_ || !Py_DecRef_)
+        return;
     char* copy = strdup(path);
     Py_ssize_t at = 0;
     for (char *save = NULL, *p = copy ? strtok_r(copy, ":", &save) : NULL; p; p = strtok_r(NULL, ":", &save)) {
         PyObject* entry = PyUnicode_DecodeFSDefault_(p);
-        if (entry && PyList_Insert_(list, at, entry) == 0) at++;
+        if (entry && append && PySequence_Contains_(list, entry) == 0) PyList_Append_(list, entry);
+        else if (entry && !append && PyList_Insert_(list, at, entry) == 0) at++;
         Py_DecRef_(entry);
     }
     free(copy);
@@ -309,6 +314,40 @@ static char* bundleHome(const char* root)
     if (home) snprintf(home, n, "%s/resources/%s", root, bundle);
     free(bundle);
     return home;
+}
+
+/* dl_iterate_phdr callback: the root folder of the loaded object whose path ends in
+ * /binaries/linux64/<identifier>.so (the FMU's binary a host loaded) */
+struct Carrier { const char* suffix; char* root; };
+static int findCarrier(struct dl_phdr_info* info, size_t size, void* data)
+{
+    (void)size;
+    struct Carrier* c = data;
+    size_t n = info->dlpi_name ? strlen(info->dlpi_name) : 0, k = strlen(c->suffix);
+    if (n <= k || strcmp(info->dlpi_name + n - k, c->suffix) != 0) return 0;
+    c->root = strndup(info->dlpi_name, n - k);
+    return 1;
+}
+
+/* the root folder of the FMU whose Python this one runs on (malloc'ed): its own, or, when
+ * python_env.txt says `runtime=<identifier>` (an SSP's FMUs share the runtime one of them
+ * carries, harness/fmu/bundle.py share_runtime), that FMU's as the host loaded it; NULL with
+ * a message when that one is not loaded in this process */
+static char* runtimeRoot(const char* root, char* err, size_t errlen)
+{
+    char* carrier = recorded(root, "runtime");
+    if (!carrier) return strdup(root);
+    char suffix[300];
+    snprintf(suffix, sizeof suffix, "/binaries/linux64/%s.so", carrier);
+    struct Carrier c = {suffix, NULL};
+    dl_iterate_phdr(findCarrier, &c);
+    if (!c.root)
+        snprintf(err, errlen, "this FMU runs on the Python inside %s.fmu, which comes with it in the same SSP, and "
+                 "%s.fmu is not loaded in this process: load (instantiate) %s first, as the SSP lists it, or use "
+                 "the stand-alone FMUs of `flatwagon build`, which carry a Python each (docs/fmu.md, "
+                 "\"Portability\")", carrier, carrier, carrier);
+    free(carrier);
+    return c.root;
 }
 
 /* the bundle's libraries (`preload`, in its lib/) loaded with global symbols: the Python
@@ -402,7 +441,7 @@ static int startPython(const char* root, const char* lib, const char* bundle, ch
                  home ? home : "(none)", path ? path : "(none)", home && !f ? "; there is no standard library: no " : "",
                  home && !f ? stdlib : "");
     } else {
-        if (path) prependPath(path);
+        if (path) insertPath(path, 0);
         PYSYM(PyRun_SimpleString);
         if (bundle && PyRun_SimpleString_)    /* the host's numba settings are not the FMU's */
             PyRun_SimpleString_("import os\nfor k in [k for k in os.environ if k.startswith('NUMBA_')]:\n"
@@ -472,10 +511,12 @@ static int pythonReady(const char* root, char* err, size_t errlen)
     }
     int (*isInitialized)(void) = (int (*)(void))dlsym(RTLD_DEFAULT, "Py_IsInitialized");
     char* lib = NULL;
-    char* bundle = isInitialized ? NULL : bundleHome(root);    /* a Python host keeps its own */
-    int ok = 1, embedded = 0;
-    if (!isInitialized) {
-        lib = bundle ? loadBundle(root, bundle, startError, sizeof startError)
+    char* home = runtimeRoot(root, startError, sizeof startError);
+    if (!home && isInitialized) startError[0] = '\0';    /* a Python host: its own packages may do */
+    char* bundle = home ? bundleHome(home) : NULL;    /* a Python host runs it on its own interpreter */
+    int ok = home || isInitialized, embedded = 0;
+    if (ok && !isInitialized) {
+        lib = bundle ? loadBundle(home, bundle, startError, sizeof startError)
                      : setting(root, "FLATWAGON_LIBPYTHON", "libpython");
         void* h = lib ? dlopen(lib, RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE) : NULL;
         if (!lib && bundle)
@@ -495,6 +536,13 @@ static int pythonReady(const char* root, char* err, size_t errlen)
         snprintf(startError, sizeof startError, "%s is no libpython (no Py_IsInitialized, Py_GetVersion)",
                  lib ? lib : "the Python in this process");
         ok = 0;
+    } else if (ok && bundle && strncmp(version(), PY_MAJOR_MINOR ".", sizeof PY_MAJOR_MINOR) != 0) {
+        snprintf(startError, sizeof startError, "this FMU carries its own Python " PY_MAJOR_MINOR ", and a Python host "
+                 "runs it on the host's interpreter, which must then be Python " PY_MAJOR_MINOR ": this host's is Python "
+                 "%.*s. Run it from a Python " PY_MAJOR_MINOR " (e.g. fmpy in a Python " PY_MAJOR_MINOR " environment; "
+                 "it needs nothing else installed) or from a host that is not a Python process (fmusim, fmuCheck, "
+                 "OMSimulator; docs/fmu.md, \"Portability\")", (int)strcspn(version(), " "), version());
+        ok = 0;
     } else if (ok && (strncmp(version(), PY_MAJOR_MINOR ".", sizeof PY_MAJOR_MINOR) != 0)) {
         snprintf(startError, sizeof startError, "this FMU was built for Python " PY_MAJOR_MINOR " and cannot run in "
                  "Python %.*s (%s): use a Python " PY_MAJOR_MINOR " host, or in a C host set FLATWAGON_LIBPYTHON to "
@@ -506,9 +554,19 @@ static int pythonReady(const char* root, char* err, size_t errlen)
     if (ok && !isInitialized()) {
         embedded = 1;
         ok = startPython(root, lib, bundle, startError, sizeof startError);
+    } else if (ok && bundle) {      /* a Python host of this minor version: the packages it lacks from the bundle */
+        PYSYM(PyGILState_Ensure); PYSYM(PyGILState_Release);
+        char site[4096];
+        snprintf(site, sizeof site, "%s/lib/python" PY_MAJOR_MINOR "/site-packages", bundle);
+        if (PyGILState_Ensure_ && PyGILState_Release_) {
+            PyGILState_STATE g = PyGILState_Ensure_();
+            insertPath(site, 1);
+            PyGILState_Release_(g);
+        }
     }
     free(lib);
     free(bundle);
+    free(home);
     /* numpy's OpenBLAS picks its kernels by CPU when it is loaded, and the model's set-up
      * (matrix products, solves) then differs between CPUs in the last bits (1.7e-13 of a
      * peak): in the interpreter started here it gets those of the x86-64-v2 baseline,

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, HARNESS, REFERENCE_XML, REPO, TRACK_IDENTIFIER,
                          TRACK_REFERENCE_XML, TRACKLAYOUT, build_fmu, build_hash, build_track_fmu, check_reference,
-                         fmu_build_id, model_description)
+                         fmu_build_id, is_self_contained, model_description)
 from ..fmu.ssp import build_ssp
 
 
@@ -30,10 +30,12 @@ def add_parser(sub):
     p.add_argument("--no-status-bridge", action="store_true",
                    help="ship pythonfmu's binary as it is (no fmi2Error, messages only with loggingOn; "
                         "pythonfmu's library may corrupt the heap when the host process exits)")
-    p.add_argument("--self-contained", action="store_true",
-                   help="put this Python (libpython, the standard library, numpy, numba, llvmlite, pythonfmu "
-                        "and the libraries they need) inside FlatWagon.fmu: it then runs on any x86-64 Linux "
-                        "without a Python (docs/fmu.md, \"Portability\")")
+    p.add_argument("--lean", action="store_true",
+                   help="for development: leave this Python out of the FMUs (built in about 30 s less, a "
+                        "few MB instead of about 100; they then run only where this Python with numpy, numba "
+                        "and pythonfmu is; docs/fmu.md, \"Portability\"). Default: self-contained FMUs "
+                        "(libpython, the standard library, the packages and libraries they need inside), "
+                        "which run on any x86-64 Linux without a Python")
     p.add_argument("--update-reference", action="store_true",
                    help="write the new modelDescription.xml files to modelDescription/")
     p.set_defaults(func=main)
@@ -44,12 +46,22 @@ def main(args) -> int:
     wagon = Path(args.dest)
     track = wagon.with_name(f"{TRACK_IDENTIFIER}.fmu")
     bridge = not args.no_status_bridge
+    whole = not args.lean
+    if whole and not bridge:
+        print("a self-contained FMU needs the status bridge: use --lean with --no-status-bridge", file=sys.stderr)
+        return 2
+
+    def make_wagon():
+        return build_fmu(wagon, warm_cache=not args.no_cache, status_bridge=bridge, self_contained=whole)
+
+    def make_track():
+        return build_track_fmu(track, status_bridge=bridge, self_contained=whole)
+
     built, rc = [], 0
     if "wagon" in only:
-        built.append((build_fmu(wagon, warm_cache=not args.no_cache, status_bridge=bridge,
-                                self_contained=args.self_contained), REFERENCE_XML))
+        built.append((make_wagon(), REFERENCE_XML))
     if "track" in only:
-        built.append((build_track_fmu(track, status_bridge=bridge), TRACK_REFERENCE_XML))
+        built.append((make_track(), TRACK_REFERENCE_XML))
     for fmu, ref in built:
         print(f"wrote {fmu}")
         if args.update_reference:
@@ -65,11 +77,10 @@ def main(args) -> int:
         else:
             print(f"modelDescription.xml matches {ref.relative_to(REPO)}")
     if "ssp" in only:
-        for fmu, make in ((wagon, lambda: build_fmu(wagon, warm_cache=not args.no_cache, status_bridge=bridge)),
-                          (track, lambda: build_track_fmu(track, status_bridge=bridge))):
-            kind = FLATWAGON if fmu == wagon else TRACKLAYOUT
-            if fmu_build_id(fmu) != build_hash(kind):
-                print(f"{fmu} missing or not built from the current sources: building it")
+        for fmu, make, kind in ((wagon, make_wagon, FLATWAGON), (track, make_track, TRACKLAYOUT)):
+            if fmu_build_id(fmu) != build_hash(kind) or is_self_contained(fmu) != whole:
+                print(f"{fmu} missing, or not built {'self-contained' if whole else 'lean'} from the current "
+                      "sources: building it")
                 make()
         ssp = build_ssp(wagon.with_name("WagonOnTrack.ssp"), args.scenario or DEFAULT_SCENARIO, wagon, track)
         print(f"wrote {ssp}")

@@ -3,9 +3,12 @@ Co-Simulation, pythonfmu); fmu/ssp.py connects the two in dist/WagonOnTrack.ssp.
 dist/FlexTrack.fmu, the rails on discrete supports (docs/flextrack.md), not yet part of
 `flatwagon build`.
 
-    build_fmu("dist/FlatWagon.fmu") -> Path
-    build_track_fmu("dist/TrackLayout.fmu") -> Path
+    build_fmu("dist/FlatWagon.fmu", self_contained=True) -> Path
+    build_track_fmu("dist/TrackLayout.fmu", self_contained=True) -> Path
     build_flextrack_fmu("dist/FlexTrack.fmu") -> Path
+
+self_contained (`flatwagon build`'s default, off here: the tests and benchmarks build lean):
+the building Python inside the FMU, fmu/bundle.py.
 
 Both FMUs go through the same machinery (`_build_pythonfmu` with an `FmuKind`): unique
 module names, private package, status bridge, reproducible zip; FlatWagon adds the numba
@@ -253,7 +256,7 @@ def _flextrack_postprocess(text: str) -> str:
 
 FLEXTRACK = FmuKind(FLEXTRACK_IDENTIFIER, FLEXTRACK_SLAVE_SRC, "flextrack_model", "flextrack_build.json",
                     _flextrack_sources, _stage_flextrack_model, FLEXTRACK_REFERENCE_XML,
-                    postprocess=_flextrack_postprocess)
+                    postprocess=_flextrack_postprocess, runtime=("numpy", "numba", "pythonfmu"))
 
 
 def build_hash(kind: FmuKind | None = None) -> str:
@@ -375,14 +378,21 @@ def model_description(fmu: str | Path) -> str:
         return z.read("modelDescription.xml").decode("utf-8")
 
 
-def _write_zip(entries: dict[str, bytes], dest: Path):
-    tmp = dest.with_suffix(dest.suffix + ".part")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+def write_zip(entries: dict[str, bytes], out):
+    """An FMU's entries (name -> bytes) as a reproducible zip into the file object `out`:
+    sorted names, fixed timestamps, binaries executable."""
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         for name in sorted(entries):
             info = zipfile.ZipInfo(name, ZIP_DATE)
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = (0o755 if name.startswith("binaries/") else 0o644) << 16
             z.writestr(info, entries[name])
+
+
+def _write_zip(entries: dict[str, bytes], dest: Path):
+    tmp = dest.with_suffix(dest.suffix + ".part")
+    with open(tmp, "wb") as out:
+        write_zip(entries, out)
     os.replace(tmp, dest)
 
 
@@ -399,7 +409,7 @@ def compile_status_bridge(out: Path) -> Path:
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise RuntimeError("no C compiler (cc/gcc) for the status bridge: install one, or build "
-                           "with --no-status-bridge (statuses then degrade to pythonfmu's)")
+                           "with --lean --no-status-bridge (statuses then degrade to pythonfmu's)")
     cmd = [cc, "-shared", "-fPIC", "-O2", "-Wall", "-std=c99", f"-I{python_h}",
            f"-I{headers}", str(BRIDGE_SRC), "-o", str(out), "-ldl"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -427,7 +437,10 @@ def python_env_record(runtime: tuple[str, ...] = (), bundled: str | None = None)
     return head + f"libpython={env['LD_PRELOAD']}\nhome={env['PYTHONHOME']}\npath={env['PYTHONPATH']}\n" + needs
 
 
-def _build_pythonfmu(kind: FmuKind, dest, *, warm_cache: bool = True, status_bridge: bool = True) -> Path:
+def _build_pythonfmu(kind: FmuKind, dest, *, warm_cache: bool = True, status_bridge: bool = True,
+                     self_contained: bool = False) -> Path:
+    if self_contained and not status_bridge:
+        raise ValueError("a self-contained FMU needs the status bridge (it starts the FMU's Python)")
     dest = Path(dest)
     dest.parent.mkdir(parents=True, exist_ok=True)
     h = build_hash(kind)
@@ -469,6 +482,8 @@ def _build_pythonfmu(kind: FmuKind, dest, *, warm_cache: bool = True, status_bri
                 raise RuntimeError(f"the warm-up left no numba cache in {cache}")
             for p in found:
                 entries[f"resources/{kind.model_dir}/__pycache__/{p.name}"] = p.read_bytes()
+        if self_contained:
+            _add_runtime(entries, kind.runtime)
         _write_zip(entries, dest)
     return dest
 
@@ -480,26 +495,40 @@ def build_fmu(dest: str | Path = "dist/FlatWagon.fmu", *, warm_cache: bool = Tru
     warm_cache: ship the compiled numba kernels (start-up ~0.5 s instead of 4-8 s).
     status_bridge: linux64 binary = the C status bridge around pythonfmu's library
     (fmi2Error and always-forwarded error messages; see status_bridge.c).
-    self_contained: the building Python inside the FMU (fmu/bundle.py; with the bridge only)."""
-    if self_contained and not status_bridge:
-        raise ValueError("a self-contained FMU needs the status bridge (it starts the FMU's Python)")
-    fmu = _build_pythonfmu(FLATWAGON, dest, warm_cache=warm_cache, status_bridge=status_bridge)
-    if self_contained:
-        make_self_contained(fmu, fmu, FLATWAGON.runtime)
-    return fmu
+    self_contained: the building Python inside the FMU (fmu/bundle.py; with the bridge only;
+    `flatwagon build`'s default, the lean FMU is for development and the tests)."""
+    return _build_pythonfmu(FLATWAGON, dest, warm_cache=warm_cache, status_bridge=status_bridge,
+                            self_contained=self_contained)
+
+
+def _add_runtime(entries: dict[str, bytes], runtime: tuple[str, ...]):
+    """This Python and the `runtime` distributions into an FMU's entries (built with the
+    status bridge); its python_env.txt then names the bundle."""
+    from .bundle import add_python
+    if "resources/binaries/linux64/pythonfmu-export.so" not in entries:
+        raise ValueError("the FMU has no status bridge: it cannot start a Python of its own")
+    entries[f"resources/{PYTHON_ENV}"] = python_env_record(runtime, add_python(entries, runtime)).encode("utf-8")
 
 
 def make_self_contained(fmu: Path, dest: Path, runtime: tuple[str, ...]) -> Path:
     """`fmu` (built with the status bridge) with this Python and the `runtime` distributions
-    inside, written to `dest` (may be `fmu`); its python_env.txt then names the bundle."""
-    from .bundle import add_python
+    inside, written to `dest` (may be `fmu`)."""
     with zipfile.ZipFile(fmu) as z:
         entries = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
-    if "resources/binaries/linux64/pythonfmu-export.so" not in entries:
-        raise ValueError(f"{fmu} has no status bridge: it cannot start a Python of its own")
-    entries[f"resources/{PYTHON_ENV}"] = python_env_record(runtime, add_python(entries, runtime)).encode("utf-8")
+    _add_runtime(entries, runtime)
     _write_zip(entries, Path(dest))
     return Path(dest)
+
+
+def is_self_contained(fmu: str | Path) -> bool:
+    """Whether a built FMU carries a Python of its own (or uses the one another FMU of its SSP
+    carries, fmu/bundle.py share_runtime)."""
+    try:
+        with zipfile.ZipFile(fmu) as z:
+            env = z.read(f"resources/{PYTHON_ENV}").decode("utf-8")
+    except (OSError, KeyError, zipfile.BadZipFile):
+        return False
+    return bool(re.search(r"^(bundle|runtime)=", env, re.M))
 
 
 def existing_or_built(dest: str | Path) -> Path:
@@ -511,15 +540,18 @@ def existing_or_built(dest: str | Path) -> Path:
     return dest
 
 
-def build_track_fmu(dest: str | Path = "dist/TrackLayout.fmu", *, status_bridge: bool = True) -> Path:
-    """Build the TrackLayout FMU (fmu_src/tracklayout_fmu) at `dest` and return its path."""
-    return _build_pythonfmu(TRACKLAYOUT, dest, status_bridge=status_bridge)
+def build_track_fmu(dest: str | Path = "dist/TrackLayout.fmu", *, status_bridge: bool = True,
+                    self_contained: bool = False) -> Path:
+    """Build the TrackLayout FMU (fmu_src/tracklayout_fmu) at `dest` and return its path
+    (self_contained: as build_fmu's, with numpy and pythonfmu only)."""
+    return _build_pythonfmu(TRACKLAYOUT, dest, status_bridge=status_bridge, self_contained=self_contained)
 
 
-def build_flextrack_fmu(dest: str | Path = "dist/FlexTrack.fmu", *, status_bridge: bool = True) -> Path:
+def build_flextrack_fmu(dest: str | Path = "dist/FlexTrack.fmu", *, status_bridge: bool = True,
+                        self_contained: bool = False) -> Path:
     """Build the FlexTrack FMU (fmu_src/flextrack_fmu) at `dest` and return its path. Its numba
     kernels compile at the first instantiation in a process (no warm-up shipped yet)."""
-    return _build_pythonfmu(FLEXTRACK, dest, status_bridge=status_bridge)
+    return _build_pythonfmu(FLEXTRACK, dest, status_bridge=status_bridge, self_contained=self_contained)
 
 
 def fmu_build_id(fmu: str | Path) -> str | None:

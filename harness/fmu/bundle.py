@@ -1,4 +1,4 @@
-"""A relocatable CPython inside an FMU: `flatwagon build --self-contained` (issue 22).
+"""A relocatable CPython inside an FMU: the self-contained FMUs of `flatwagon build` (issue 22).
 
     add_python(entries, runtime) -> str   # into an FMU's zip entries (name -> bytes); returns the
                                           # lines of python_env.txt that tell the bridge
@@ -13,6 +13,13 @@ The building interpreter goes into resources/python/ as a prefix of its own:
 The status bridge starts it isolated, with paths relative to the resource folder the host
 passes, and reads none of the host's PYTHON*, FLATWAGON_* or NUMBA_* variables
 (status_bridge.c, "bundle" in resources/python_env.txt).
+
+The licence texts of everything bundled go into documentation/licenses/ (LICENSES below):
+CPython's LICENSE.txt, each distribution's licence files from its installed metadata
+(numpy's also covers the OpenBLAS, libgfortran and libquadmath of numpy.libs), and for each
+shared library the copyright file of the Debian package that installed it (dpkg -S);
+README.txt there says which file covers which bundled part. A part without a licence text
+stops the build.
 """
 from __future__ import annotations
 
@@ -30,6 +37,8 @@ SYSTEM = re.compile(r"^(ld-linux-x86-64|libc|libm|libdl|libpthread|librt|libutil
 STDLIB_SKIP = {"test", "idlelib", "tkinter", "turtledemo", "ensurepip", "lib2to3", "pydoc_data", "site-packages",
                "__pycache__", "venv", "distutils", "sqlite3", "dbm", "curses", "unittest", "xmlrpc", "wsgiref"}
 PACKAGE_SKIP = {"tests", "testing", "__pycache__", "f2py", "_pyinstaller"}
+LICENSES = "documentation/licenses"
+LICENSE_NAME = re.compile(r"(licen[cs]e|copying|notice|copyright)", re.I)
 
 
 def _needed(path: Path) -> list[Path]:
@@ -67,7 +76,7 @@ def _distribution_files(name: str) -> list[Path]:
     return [f for f in files if ".." not in f.parts]
 
 
-def _with_requirements(names: tuple[str, ...]) -> list[str]:
+def with_requirements(names: tuple[str, ...]) -> list[str]:
     """`names` and the distributions they require, recursively (extras left out)."""
     from importlib.metadata import distribution
     out, todo = [], list(names)
@@ -82,9 +91,76 @@ def _with_requirements(names: tuple[str, ...]) -> list[str]:
     return out
 
 
+def _distribution_licences(name: str) -> dict[str, bytes]:
+    """The licence files of installed distribution `name`, by path below its .dist-info
+    (PEP 639's licenses/ folder, or License-File names / LICENSE* beside the metadata)."""
+    from importlib.metadata import distribution
+    dist = distribution(name)
+    out = {}
+    for f in dist.files or []:
+        parts = Path(str(f)).parts
+        if parts[0].endswith(".dist-info") and len(parts) > 1 and (
+                parts[1] == "licenses" or LICENSE_NAME.search(parts[-1])):
+            out["/".join(parts[1:])] = Path(dist.locate_file(f)).read_bytes()
+    return out
+
+
+def _debian_copyright(lib: Path) -> tuple[str, bytes] | None:
+    """(package, its /usr/share/doc/<package>/copyright) of the Debian package that installed
+    `lib`, or None (not a Debian system, or a library no package owns)."""
+    candidates = {str(lib), os.path.realpath(lib)}
+    candidates |= {c[4:] for c in candidates if c.startswith("/usr/")} | {"/usr" + c for c in candidates}
+    for path in sorted(candidates):
+        try:
+            out = subprocess.run(["dpkg", "-S", path], capture_output=True, text=True).stdout
+        except OSError:
+            return None
+        m = re.match(r"([^:\s]+)(:[^:]+)?: ", out)
+        copyright = Path("/usr/share/doc", m.group(1) if m else "", "copyright")
+        if m and copyright.is_file():
+            return m.group(1), copyright.read_bytes()
+    return None
+
+
+def add_licences(entries: dict[str, bytes], libpython: Path, stdlib: Path, distributions: list[str],
+                 libs: dict[str, Path]):
+    """documentation/licenses/: the licence text of CPython, of every bundled distribution and
+    of every bundled shared library, and README.txt naming which covers which part."""
+    from importlib.metadata import version
+    cpython = stdlib / "LICENSE.txt"            # Debian's Python has it in its package's copyright
+    owner = ("CPython", cpython.read_bytes()) if cpython.is_file() else _debian_copyright(libpython)
+    if owner is None:
+        raise RuntimeError(f"no CPython licence at {cpython} nor from dpkg: a self-contained FMU must carry it")
+    name = "LICENSE.txt" if cpython.is_file() else "copyright"
+    entries[f"{LICENSES}/{owner[0]}/{name}"] = owner[1]
+    index = [f"libpython, the standard library: {owner[0]}/{name} (Python {sys.version.split()[0]})"]
+    for name in distributions:
+        found = _distribution_licences(name)
+        if not found:
+            raise RuntimeError(f"the installed {name} {version(name)} carries no licence file in its metadata: "
+                               "a self-contained FMU must carry its licence text")
+        folder = f"{name}-{version(name)}"
+        for rel, data in sorted(found.items()):
+            entries[f"{LICENSES}/{folder}/{rel}"] = data
+        shipped = sorted({p.name for f in _distribution_files(name) for p in f.parents if p.name.endswith(".libs")})
+        index.append(f"{name} {version(name)}{' with ' + ', '.join(shipped) if shipped else ''}: "
+                     + ", ".join(f"{folder}/{r}" for r in sorted(found)))
+    for lib_name, path in sorted(libs.items()):
+        owner = _debian_copyright(path)
+        if owner is None:
+            raise RuntimeError(f"no licence text found for {path} (bundled as {lib_name}): no Debian package owns it")
+        entries[f"{LICENSES}/{owner[0]}/copyright"] = owner[1]
+        index.append(f"{lib_name}: {owner[0]}/copyright (Debian package {owner[0]})")
+    entries[f"{LICENSES}/README.txt"] = (
+        "Licence texts of what this FMU carries in resources/python (written by flatwagon build from the\n"
+        "installed distributions' metadata and the Debian packages' copyright files); one line per part:\n"
+        + "\n".join(index) + "\n").encode("utf-8")
+
+
 def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
     """Put the building interpreter, the `runtime` distributions and the libraries they need
-    into `entries` below resources/python/; return the lines of resources/python_env.txt that
+    into `entries` below resources/python/, their licences into documentation/licenses/;
+    return the lines of resources/python_env.txt that
     tell the bridge (bundle, libpython, preload: names below resources/python/lib)."""
     libpython = Path(sysconfig.get_config_var("LIBDIR"), sysconfig.get_config_var("INSTSONAME") or "")
     if not libpython.is_file():
@@ -106,7 +182,8 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
                 continue                 # GUI, terminal, database, TLS: not the FMU's
             libs.update((n.name, n) for n in needed)
         entries[f"{top}/{VERSION}/{rel.as_posix()}"] = f.read_bytes()
-    for name in _with_requirements(runtime):
+    distributions = with_requirements(runtime)
+    for name in distributions:
         for f in _distribution_files(name):
             site = next(p for p in f.parents if p.name == "site-packages")
             entries[f"{top}/{VERSION}/site-packages/{f.relative_to(site).as_posix()}"] = f.read_bytes()
@@ -114,5 +191,76 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
                 libs.update((n.name, n) for n in _needed(f) if "site-packages" not in str(n))
     for name, path in sorted(libs.items()):
         entries[f"{top}/{name}"] = Path(os.path.realpath(path)).read_bytes()
+    add_licences(entries, libpython, stdlib, distributions, libs)
     return f"bundle={BUNDLE}\nlibpython={libpython.name}\npreload={' '.join(sorted(libs))}\n"
 
+
+
+# -- one runtime for the FMUs of an SSP ---------------------------------------------------------
+CARRIED = ("bundle", "libpython", "preload")       # the python_env.txt keys that describe a bundle
+
+
+def _env(entries: dict[str, bytes]) -> dict[str, str]:
+    text = entries.get("resources/python_env.txt", b"").decode("utf-8")
+    return dict(line.split("=", 1) for line in text.splitlines() if "=" in line and not line.startswith("#"))
+
+
+def _covers(entries: dict[str, bytes], needs: set[str]) -> bool:
+    """Whether the bundle in `entries` has each distribution of `needs` ("numpy==2.4.6") at that version."""
+    have = {m.group(1).lower().replace("_", "-") + "==" + m.group(2)
+            for m in (re.match(rf"resources/{BUNDLE}/lib/python[\d.]+/site-packages/([^/-]+)-([^/]+)\.dist-info/", n)
+                      for n in entries) if m}
+    return {n.lower().replace("_", "-") for n in needs} <= have
+
+
+def share_runtime(fmus: dict[str, bytes]) -> dict[str, bytes]:
+    """The FMUs of an SSP (component name -> FMU archive, in the SSD's order) with one Python
+    among them instead of one each: the first self-contained FMU carries a bundle that has
+    every package all of them need (the largest one that does, moved there if another FMU
+    had it), with the licence texts; the others lose theirs, and their python_env.txt says
+    `runtime=<the carrier's modelIdentifier>`: their status bridge then starts, or joins, the
+    carrier's Python, found as the carrier's binary loaded in the same process
+    (status_bridge.c runtimeRoot). SSP hosts load and instantiate the components in the
+    SSD's order (fmpy's simulate_ssp, libcosim), so the carrier comes first. Lean FMUs and
+    an SSP with a single self-contained FMU are left as they are."""
+    import io
+    import zipfile
+
+    from .build import write_zip
+    opened = {}
+    for name, data in fmus.items():
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
+            opened[name] = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
+    bundled = [n for n, e in opened.items() if "bundle" in _env(e)]
+    if len(bundled) < 2:
+        return fmus
+    needs = {req for n in bundled for req in _env(opened[n]).get("needs", "").split()}
+    covering = [n for n in bundled if _covers(opened[n], needs)]
+    if not covering:
+        raise ValueError(f"no FMU of {bundled} carries every package the others need ({' '.join(sorted(needs))}): "
+                         "build them with the same Python and environment")
+    source = max(covering, key=lambda n: sum(len(v) for k, v in opened[n].items() if k.startswith(f"resources/{BUNDLE}/")))
+    carrier = bundled[0]
+    moved = {k: v for k, v in opened[source].items() if k.startswith((f"resources/{BUNDLE}/", f"{LICENSES}/"))}
+    carried = {k: v for k, v in _env(opened[source]).items() if k in CARRIED}
+    identifier = re.search(rb'modelIdentifier="([^"]+)"', opened[carrier]["modelDescription.xml"]).group(1).decode()
+    out = {}
+    for name, entries in opened.items():
+        if name not in bundled:
+            out[name] = fmus[name]
+            continue
+        kept = {k: v for k, v in entries.items() if not k.startswith((f"resources/{BUNDLE}/", f"{LICENSES}/"))}
+        head = [line for line in entries["resources/python_env.txt"].decode("utf-8").splitlines()
+                if line.startswith("#")]
+        env = {k: v for k, v in _env(entries).items() if k not in CARRIED}
+        if name == carrier:
+            kept.update(moved)
+            env = {**carried, **env}
+        else:
+            head = ["# written by flatwagon build: this FMU runs on the Python inside " + identifier + ".fmu of its SSP"]
+            env = {"runtime": identifier, **env}
+        kept["resources/python_env.txt"] = ("\n".join(head + [f"{k}={v}" for k, v in env.items()]) + "\n").encode("utf-8")
+        buf = io.BytesIO()
+        write_zip(kept, buf)
+        out[name] = buf.getvalue()
+    return out

@@ -3,6 +3,7 @@ benchmarks/bench_fmu.py.
 
     exe = compile_c_host(tmp_dir / "host")      # RuntimeError without a C compiler
     names, outputs, stdout = run_inputs(exe, unzipdir, "harness/reference/FlatWagon_in.csv")
+    prefix = ["bwrap", *bare_root(exe, tmp), "--ro-bind", unzipdir, "/mnt/FMU"]   # host at /mnt/host
 """
 from __future__ import annotations
 
@@ -60,3 +61,19 @@ def run_inputs(exe, unzipdir, inputs_csv, *, prefix=(), env=None, timeout=600, s
         raise RuntimeError(f"the C host failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     values = [[float(x) for x in line.split()[2:]] for line in proc.stdout.splitlines() if line.startswith("OUT ")]
     return outputs, np.array(values), proc.stdout
+
+
+# a bare x86-64 Linux: what a self-contained FMU needs of the machine (fmu/bundle.py SYSTEM)
+BARE_LIBS = ("ld-linux-x86-64.so.2", "libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "librt.so.1",
+             "libgcc_s.so.1", "libstdc++.so.6")
+
+
+def bare_root(host: Path, tmp: Path) -> list[str]:
+    """bubblewrap arguments of a root that holds glibc, libgcc_s, libstdc++ and the C host
+    only (no /usr, no Python), with /proc, /dev and the empty folder `tmp` as /tmp."""
+    lib = Path("/lib/x86_64-linux-gnu")
+    args = ["--tmpfs", "/", "--dir", str(lib), "--dir", "/lib64", "--dir", "/mnt", "--proc", "/proc", "--dev", "/dev",
+            "--bind", str(tmp), "/tmp", "--ro-bind", str(host), "/mnt/host"]
+    for name in BARE_LIBS:
+        args += ["--ro-bind", str((lib / name).resolve()), str(lib / name)]
+    return args + ["--symlink", str(lib / "ld-linux-x86-64.so.2"), "/lib64/ld-linux-x86-64.so.2"]

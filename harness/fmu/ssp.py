@@ -14,6 +14,10 @@ late (in fmpy's Jacobi master: the inputs of the step from t_k are the track at 
 position of t_(k-1)). docs/ssp.md has the details and the measured agreement with
 `flatwagon run`.
 
+Self-contained FMUs (`flatwagon build`'s default) share one Python in the SSP: TrackLayout's
+copy, the first component, carries it, FlatWagon's copy runs on it (fmu/bundle.py
+share_runtime).
+
 The scenario travels inside the SSP's copy of TrackLayout.fmu, as the scenario packed with
 it (resources/scenarios/scenario.toml, the default of its `track.scenario`; the whole TOML
 text, so the irregularities are generated exactly as `flatwagon run` generates them): the SSV
@@ -34,6 +38,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from .build import DEFAULT_SCENARIO, TRACK_PACKED_SCENARIO
+from .bundle import share_runtime
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -171,8 +176,10 @@ def build_ssp(dest="dist/WagonOnTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu
     dest.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(dest, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
-        z.write(wagon_fmu, f"resources/{WAGON}.fmu")
-        z.writestr(f"resources/{TRACK}.fmu", _packed_track_fmu(track_fmu, text, csv))
+        # in the SSD's order; self-contained FMUs share one Python (fmu/bundle.py share_runtime)
+        fmus = share_runtime({TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes()})
+        for name, data in fmus.items():
+            z.writestr(f"resources/{name}.fmu", data)
         z.writestr(f"resources/{WAGON}.ssv", _ssv(f"{WAGON} parameters of {sc.name}", wagon_values))
         z.writestr(f"resources/{TRACK}.ssv", _ssv(f"{TRACK} parameters of {sc.name}", track_values))
     return dest
