@@ -520,6 +520,28 @@ def make_self_contained(fmu: Path, dest: Path, runtime: tuple[str, ...]) -> Path
     return Path(dest)
 
 
+def shared_runtime(fmus: dict[str, bytes]) -> dict[str, bytes]:
+    """An SSP's FMU archives (component name -> bytes, in the SSD's order) with one Python for
+    all of them (fmu/bundle.py share_runtime); unchanged when fewer than two carry one."""
+    import io
+
+    from .bundle import share_runtime
+    entries = {}
+    for name, data in fmus.items():
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
+            entries[name] = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
+    shared = share_runtime(entries)
+    out = {}
+    for name, data in fmus.items():
+        if shared[name] is entries[name]:
+            out[name] = data
+            continue
+        buf = io.BytesIO()
+        write_zip(shared[name], buf)
+        out[name] = buf.getvalue()
+    return out
+
+
 def is_self_contained(fmu: str | Path) -> bool:
     """Whether a built FMU carries a Python of its own (or uses the one another FMU of its SSP
     carries, fmu/bundle.py share_runtime)."""

@@ -23,11 +23,14 @@ stops the build.
 """
 from __future__ import annotations
 
+import importlib.util
 import os
 import re
+import shutil
 import subprocess
 import sys
 import sysconfig
+import tempfile
 from pathlib import Path
 
 BUNDLE = "python"                 # below resources/
@@ -50,6 +53,37 @@ def _needed(path: Path) -> list[Path]:
         if m and not SYSTEM.match(m.group(1)) and "libpython" not in m.group(1):
             libs.append(Path(m.group(2)))
     return libs
+
+
+def _library(path: Path) -> bytes:
+    """The shared library at `path` (the interpreter's or the system's, never a wheel's: strip
+    breaks the libraries auditwheel patched) without its debug sections (`strip --strip-debug`,
+    where binutils' strip is): the same code, and pyenv's libpython shrinks from 23 to 6.5 MB."""
+    data = Path(os.path.realpath(path)).read_bytes()
+    strip = shutil.which("strip")
+    if strip is None or not data.startswith(b"\x7fELF") or b".debug_info" not in data:
+        return data
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp, path.name)
+        if subprocess.run([strip, "--strip-debug", "-o", str(out), str(path)], capture_output=True).returncode:
+            return data
+        return out.read_bytes()
+
+
+def _byte_compiled(entries: dict[str, bytes], top: str):
+    """An unchecked-hash .pyc (PEP 552) in __pycache__ beside every module below `top`: Python
+    loads it without looking at the source's timestamp, which an extraction does not keep, so
+    the FMU's Python compiles nothing it imports, also from a read-only folder."""
+    from importlib._bootstrap_external import _code_to_hash_pyc
+    for name in [n for n in entries if n.startswith(top) and n.endswith(".py")]:
+        source = entries[name]
+        try:
+            code = compile(source, name[len(top):].lstrip("/"), "exec", dont_inherit=True, optimize=0)
+        except SyntaxError:           # e.g. templates shipped as .py: Python never imports them
+            continue
+        folder, module = name.rsplit("/", 1)
+        pyc = f"{folder}/__pycache__/{module[:-3]}.{sys.implementation.cache_tag}.pyc"
+        entries[pyc] = bytes(_code_to_hash_pyc(code, importlib.util.source_hash(source), checked=False))
 
 
 def _tree(root: Path, skip: set[str]):
@@ -169,7 +203,7 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
     stdlib = Path(sysconfig.get_paths()["stdlib"])
     top = f"resources/{BUNDLE}/lib"
     libs: dict[str, Path] = {}
-    entries[f"{top}/{libpython.name}"] = libpython.read_bytes()
+    entries[f"{top}/{libpython.name}"] = _library(libpython)
     for lib in _needed(libpython):
         libs[lib.name] = lib
     for f in _tree(stdlib, STDLIB_SKIP):
@@ -181,7 +215,7 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
                    for n in needed):
                 continue                 # GUI, terminal, database, TLS: not the FMU's
             libs.update((n.name, n) for n in needed)
-        entries[f"{top}/{VERSION}/{rel.as_posix()}"] = f.read_bytes()
+        entries[f"{top}/{VERSION}/{rel.as_posix()}"] = _library(f) if f.suffix == ".so" else f.read_bytes()
     distributions = with_requirements(runtime)
     for name in distributions:
         for f in _distribution_files(name):
@@ -190,7 +224,8 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
             if f.suffix == ".so" or ".so." in f.name:
                 libs.update((n.name, n) for n in _needed(f) if "site-packages" not in str(n))
     for name, path in sorted(libs.items()):
-        entries[f"{top}/{name}"] = Path(os.path.realpath(path)).read_bytes()
+        entries[f"{top}/{name}"] = _library(path)
+    _byte_compiled(entries, f"{top}/{VERSION}")
     add_licences(entries, libpython, stdlib, distributions, libs)
     return f"bundle={BUNDLE}\nlibpython={libpython.name}\npreload={' '.join(sorted(libs))}\n"
 
@@ -213,43 +248,36 @@ def _covers(entries: dict[str, bytes], needs: set[str]) -> bool:
     return {n.lower().replace("_", "-") for n in needs} <= have
 
 
-def share_runtime(fmus: dict[str, bytes]) -> dict[str, bytes]:
-    """The FMUs of an SSP (component name -> FMU archive, in the SSD's order) with one Python
-    among them instead of one each: the first self-contained FMU carries a bundle that has
-    every package all of them need (the largest one that does, moved there if another FMU
+def share_runtime(fmus: dict[str, dict[str, bytes]]) -> dict[str, dict[str, bytes]]:
+    """The FMUs of an SSP (component name -> the FMU's entries, in the SSD's order) with one
+    Python among them instead of one each: the first self-contained FMU carries a bundle that
+    has every package all of them need (the largest one that does, moved there if another FMU
     had it), with the licence texts; the others lose theirs, and their python_env.txt says
     `runtime=<the carrier's modelIdentifier>`: their status bridge then starts, or joins, the
     carrier's Python, found as the carrier's binary loaded in the same process
     (status_bridge.c runtimeRoot). SSP hosts load and instantiate the components in the
     SSD's order (fmpy's simulate_ssp, libcosim), so the carrier comes first. Lean FMUs and
     an SSP with a single self-contained FMU are left as they are."""
-    import io
-    import zipfile
-
-    from .build import write_zip
-    opened = {}
-    for name, data in fmus.items():
-        with zipfile.ZipFile(io.BytesIO(data)) as z:
-            opened[name] = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
-    bundled = [n for n, e in opened.items() if "bundle" in _env(e)]
+    bundled = [n for n, e in fmus.items() if "bundle" in _env(e)]
     if len(bundled) < 2:
         return fmus
-    needs = {req for n in bundled for req in _env(opened[n]).get("needs", "").split()}
-    covering = [n for n in bundled if _covers(opened[n], needs)]
+    needs = {req for n in bundled for req in _env(fmus[n]).get("needs", "").split()}
+    covering = [n for n in bundled if _covers(fmus[n], needs)]
     if not covering:
         raise ValueError(f"no FMU of {bundled} carries every package the others need ({' '.join(sorted(needs))}): "
                          "build them with the same Python and environment")
-    source = max(covering, key=lambda n: sum(len(v) for k, v in opened[n].items() if k.startswith(f"resources/{BUNDLE}/")))
+    carried_parts = (f"resources/{BUNDLE}/", f"{LICENSES}/")
+    source = max(covering, key=lambda n: sum(len(v) for k, v in fmus[n].items() if k.startswith(carried_parts)))
     carrier = bundled[0]
-    moved = {k: v for k, v in opened[source].items() if k.startswith((f"resources/{BUNDLE}/", f"{LICENSES}/"))}
-    carried = {k: v for k, v in _env(opened[source]).items() if k in CARRIED}
-    identifier = re.search(rb'modelIdentifier="([^"]+)"', opened[carrier]["modelDescription.xml"]).group(1).decode()
+    moved = {k: v for k, v in fmus[source].items() if k.startswith(carried_parts)}
+    carried = {k: v for k, v in _env(fmus[source]).items() if k in CARRIED}
+    identifier = re.search(rb'modelIdentifier="([^"]+)"', fmus[carrier]["modelDescription.xml"]).group(1).decode()
     out = {}
-    for name, entries in opened.items():
+    for name, entries in fmus.items():
         if name not in bundled:
-            out[name] = fmus[name]
+            out[name] = entries
             continue
-        kept = {k: v for k, v in entries.items() if not k.startswith((f"resources/{BUNDLE}/", f"{LICENSES}/"))}
+        kept = {k: v for k, v in entries.items() if not k.startswith(carried_parts)}
         head = [line for line in entries["resources/python_env.txt"].decode("utf-8").splitlines()
                 if line.startswith("#")]
         env = {k: v for k, v in _env(entries).items() if k not in CARRIED}
@@ -260,7 +288,5 @@ def share_runtime(fmus: dict[str, bytes]) -> dict[str, bytes]:
             head = ["# written by flatwagon build: this FMU runs on the Python inside " + identifier + ".fmu of its SSP"]
             env = {"runtime": identifier, **env}
         kept["resources/python_env.txt"] = ("\n".join(head + [f"{k}={v}" for k, v in env.items()]) + "\n").encode("utf-8")
-        buf = io.BytesIO()
-        write_zip(kept, buf)
-        out[name] = buf.getvalue()
+        out[name] = kept
     return out

@@ -37,8 +37,7 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from .build import DEFAULT_SCENARIO, TRACK_PACKED_SCENARIO
-from .bundle import share_runtime
+from .build import DEFAULT_SCENARIO, TRACK_PACKED_SCENARIO, shared_runtime
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -177,7 +176,7 @@ def build_ssp(dest="dist/WagonOnTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu
     with zipfile.ZipFile(dest, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
         # in the SSD's order; self-contained FMUs share one Python (fmu/bundle.py share_runtime)
-        fmus = share_runtime({TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes()})
+        fmus = shared_runtime({TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes()})
         for name, data in fmus.items():
             z.writestr(f"resources/{name}.fmu", data)
         z.writestr(f"resources/{WAGON}.ssv", _ssv(f"{WAGON} parameters of {sc.name}", wagon_values))
