@@ -1,4 +1,4 @@
-"""The native command line: `flatwagon simulate` and `flatwagon params`."""
+"""The native command line: `flatwagon simulate` and `flatwagon params`, and `flatwagon build`'s refusals."""
 import csv
 
 import numpy as np
@@ -49,3 +49,11 @@ def test_report_refuses_a_file_that_is_not_a_result(tmp_path, capsys):
     bad.write_text("a,b\n1,2\n")
     assert main(["report", str(bad)]) == 2
     assert "first column must be 'time'" in capsys.readouterr().err
+
+
+def test_build_refuses_a_self_contained_fmu_without_the_status_bridge(tmp_path, capsys):
+    """The self-contained FMU (the default) is started by the status bridge: without it the
+    build stops before building anything and says to build lean."""
+    assert main(["build", "--no-status-bridge", "--dest", str(tmp_path / "FlatWagon.fmu")]) == 2
+    assert "--lean" in capsys.readouterr().err
+    assert not any(tmp_path.iterdir())
