@@ -40,6 +40,7 @@ SYSTEM = re.compile(r"^(ld-linux-x86-64|libc|libm|libdl|libpthread|librt|libutil
 STDLIB_SKIP = {"test", "idlelib", "tkinter", "turtledemo", "ensurepip", "lib2to3", "pydoc_data", "site-packages",
                "__pycache__", "venv", "distutils", "sqlite3", "dbm", "curses", "unittest", "xmlrpc", "wsgiref"}
 PACKAGE_SKIP = {"tests", "testing", "__pycache__", "f2py", "_pyinstaller"}
+PACKAGE_FOLDERS = {"site-packages", "dist-packages"}   # dist-packages: Debian's Python (and its pip)
 LICENSES = "documentation/licenses"
 LICENSE_NAME = re.compile(r"(licen[cs]e|copying|notice|copyright)", re.I)
 
@@ -211,7 +212,7 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
         if rel.parts[0] == "lib-dynload":
             needed = _needed(f)
             if any(n.name.startswith(("libX", "libtk", "libtcl", "libncurses", "libtinfo", "libpanel",
-                                      "libreadline", "libsqlite", "libssl", "libcrypto", "libnsl", "libgdbm", "libcrypt"))
+                                      "libreadline", "libsqlite", "libssl", "libcrypto", "libnsl", "libgdbm", "libdb-", "libcrypt"))
                    for n in needed):
                 continue                 # GUI, terminal, database, TLS: not the FMU's
             libs.update((n.name, n) for n in needed)
@@ -219,10 +220,10 @@ def add_python(entries: dict[str, bytes], runtime: tuple[str, ...]) -> str:
     distributions = with_requirements(runtime)
     for name in distributions:
         for f in _distribution_files(name):
-            site = next(p for p in f.parents if p.name == "site-packages")
+            site = next(p for p in f.parents if p.name in PACKAGE_FOLDERS)
             entries[f"{top}/{VERSION}/site-packages/{f.relative_to(site).as_posix()}"] = f.read_bytes()
             if f.suffix == ".so" or ".so." in f.name:
-                libs.update((n.name, n) for n in _needed(f) if "site-packages" not in str(n))
+                libs.update((n.name, n) for n in _needed(f) if not PACKAGE_FOLDERS & set(n.parts))
     for name, path in sorted(libs.items()):
         entries[f"{top}/{name}"] = _library(path)
     _byte_compiled(entries, f"{top}/{VERSION}")
