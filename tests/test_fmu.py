@@ -196,6 +196,50 @@ def test_inputs_outputs_and_structure(md, fmu_path):
     assert len(ms.find("InitialUnknowns")) == len(outputs)
 
 
+def _declared(root, section):
+    """{output name: the names of the knowns it depends on} from ModelStructure/<section>
+    (no `dependencies` attribute: on every input and parameter, as FMI 2.0 reads it)."""
+    variables = list(root.find("ModelVariables"))
+    name = lambda index: variables[int(index) - 1].get("name")
+    every = {sv.get("name") for sv in variables if sv.get("causality") in ("input", "parameter")}
+    return {name(u.get("index")): every if u.get("dependencies") is None else
+            {name(d) for d in u.get("dependencies").split()} for u in root.find("ModelStructure").find(section)}
+
+
+def test_declared_dependencies_are_what_the_slave_does(md, unzipdir, vr, fmu_path):
+    """ModelStructure against behaviour (hosts order their exchanges by it; OMSimulator found a
+    loop through TrackLayout where none is). Outputs list no input: changed inputs leave
+    them as they are until a step. InitialUnknowns: an output listed without a known keeps
+    its initial value when that known is changed before exitInitializationMode."""
+    root = ET.fromstring(__import__("zipfile").ZipFile(fmu_path).read("modelDescription.xml"))
+    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+    parameters = {v.name for v in md.modelVariables if v.causality == "parameter"}
+    stepping, initial = _declared(root, "Outputs"), _declared(root, "InitialUnknowns")
+    assert set(stepping) == set(initial) == set(OUTPUT_NAMES)
+    assert all(not deps for deps in stepping.values())
+    assert all(deps <= set(inputs) | parameters for deps in initial.values())
+    assert not initial["position.s"]        # TrackLayout reads it: else a loop at initialisation
+    # a left-hand curve with cant and irregularities, and another wagon, against the default
+    curve = {n: 1 / 600 if "curvature" in n else 0.05 if "superelevation" in n else 5e-4 * (-1) ** k
+             for k, n in enumerate(inputs)}
+    changed = {"speed": 15.0, "cargo.shift_x": 0.5, "cargo.shift_y": 0.1}
+    read = [vr[n] for n in OUTPUT_NAMES]
+    plain = make(md, unzipdir, vr, name="deps0")
+    moved = make(md, unzipdir, vr, changed, curve, name="deps1")
+    at_rest, in_curve = plain.getReal(read), moved.getReal(read)
+    for name, a, b in zip(OUTPUT_NAMES, at_rest, in_curve):
+        if not initial[name]:
+            assert a == b, name
+    assert sum(a != b for a, b in zip(at_rest, in_curve)) > 50       # the knowns did act
+    # no direct feedthrough: the curve's inputs on the wagon at rest move nothing before a step
+    plain.setReal([vr[n] for n in inputs], list(curve.values()))
+    assert plain.getReal(read) == at_rest
+    plain.doStep(0.0, H)
+    assert plain.getReal([vr["wheel.Y[1].left"]]) != [at_rest[OUTPUT_NAMES.index("wheel.Y[1].left")]]
+    close(plain)
+    close(moved)
+
+
 # -- running in fmpy ----------------------------------------------------------------------
 def test_simulate_fmu_rests_on_straight_perfect_track(fmu_path):
     res = simulate_fmu(str(fmu_path), stop_time=0.2, step_size=H, output_interval=H,

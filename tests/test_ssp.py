@@ -285,6 +285,45 @@ def test_ssp_passes_fmpy_schema_and_fmu_validation(wagon_fmu, track_fmu, short_s
     assert 'startElement="FlatWagon" startConnector="position.s" endElement="TrackLayout"' in ssd
 
 
+def test_ssp_has_no_loop_in_the_graph_hosts_order_their_exchanges_by(short_ssps, tmp_path):
+    """The SSD's connections and the FMUs' ModelStructure (an unknown without `dependencies`
+    depends on every input) are the graphs a master orders its exchanges by, at
+    initialisation (InitialUnknowns) and in steps (Outputs): both acyclic, so no host solves
+    the wagon-track connection as an algebraic loop (OMSimulator iterated one before
+    FlatWagon declared its initial unknowns' dependencies)."""
+    from fmpy.ssp.ssd import find_components, read_ssd
+    ssp = short_ssps["irregular"][0]
+    ssd = read_ssd(str(ssp))
+    edges = {}
+    with zipfile.ZipFile(ssp) as z:
+        for comp in find_components(ssd.system):
+            md = read_model_description(z.extract(comp.source, tmp_path))
+            inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+            for section in ("outputs", "initialUnknowns"):
+                graph = edges.setdefault(section, {})
+                for u in getattr(md, section):
+                    deps = inputs if u.dependencies is None else [v.name for v in u.dependencies]
+                    for d in deps:
+                        graph.setdefault(f"{comp.name}.{d}", set()).add(f"{comp.name}.{u.variable.name}")
+    for graph in edges.values():
+        for c in ssd.system.connections:
+            graph.setdefault(f"{c.startElement}.{c.startConnector}", set()).add(f"{c.endElement}.{c.endConnector}")
+    assert "FlatWagon.track.curvature[1]" in edges["initialUnknowns"]       # the wagon's initial state follows the track
+    for section, graph in edges.items():
+        state = {}          # depth-first search: 1 on the path, 2 done
+
+        def visit(node, path):
+            state[node] = 1
+            for nxt in graph.get(node, ()):
+                assert state.get(nxt) != 1, f"{section}: loop {' -> '.join(path + [node, nxt])}"
+                if nxt not in state:
+                    visit(nxt, path + [node])
+            state[node] = 2
+        for node in list(graph):
+            if node not in state:
+                visit(node, [])
+
+
 def _compare(time, ssp_values, native, rel):
     worst = {}
     for n in SIGNALS:

@@ -124,6 +124,9 @@ DISPLAY_UNITS = {"m/s": [("km/h", 3.6)]}     # display value = factor * value
 PARAMETER_DISPLAY_UNIT = {"speed": "km/h"}
 
 N_IN, N_OUT = len(INPUTS), len(OUTPUTS)
+# 0 at initialisation whatever the inputs and parameters: the equilibrium holds the longitudinal
+# coordinate at its start value (model.equilibrium), and position.s = speed * t + body.x
+START_FIXED_OUTPUTS = ("body.x", "position.s")
 NO_RATES = [0.0] * 16                        # irregularity rates: estimated by the Simulator
 OUT_LO, OUT_HI = N_IN, N_IN + N_OUT          # value references: inputs, outputs, parameters
 
@@ -711,14 +714,22 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
                 real.set("start", start)
 
         # outputs: no direct feedthrough (computed from the state reached with the inputs
-        # held over the step); at initialisation they depend on every known (no list)
+        # held over the step). At initialisation they follow the static equilibrium on the
+        # track the inputs describe, and the parameters; START_FIXED_OUTPUTS on neither. A
+        # host that builds its initialisation graph from these lists (OMSimulator) then sees
+        # no loop through TrackLayout, which position.s feeds.
         structure = root.find("ModelStructure")
         outputs = structure.find("Outputs")
         for unknown_el in outputs:
             unknown_el.set("dependencies", "")
+        variables = list(root.find("ModelVariables"))
+        knowns = " ".join(str(k + 1) for k, sv in enumerate(variables)
+                          if sv.get("causality") in ("input", "parameter"))
         initial = SubElement(structure, "InitialUnknowns")
         for unknown_el in outputs:
-            SubElement(initial, "Unknown", index=unknown_el.get("index"))
+            name = variables[int(unknown_el.get("index")) - 1].get("name")
+            SubElement(initial, "Unknown", index=unknown_el.get("index"),
+                       dependencies="" if name in START_FIXED_OUTPUTS else knowns)
         return root
 
 
