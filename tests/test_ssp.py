@@ -89,6 +89,44 @@ def test_track_fmu_passes_fmpy_validation_and_has_the_wagon_inputs_as_outputs(tr
         "resources/tracklayout_model/model.py").decode()
 
 
+def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
+    """The status bridge answers fmi2GetReal from the slave's value buffer while the outputs
+    there are those of position.s now: one Python call per new position, however many
+    one-variable gets a host makes (OMSimulator: one per connection and per result column,
+    which cost 0.37 ms per step through Python); a new position or a restored state is
+    computed afresh."""
+    import gc
+    unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
+    fmu, vr = _track_instance(track_fmu, unzip, md)
+    fmu.exitInitializationMode()
+    slave, = [o for o in gc.get_objects() if type(o).__name__ == "TrackLayout" and hasattr(o, "_flags")]
+    calls = []
+    python_get = slave.get_real
+    slave.get_real = lambda vrs: calls.append(list(vrs)) or python_get(vrs)
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+    seen = {}
+    try:
+        for k, s in enumerate((0.0, 37.25, 12.5)):
+            fmu.setReal([vr["position.s"]], [s])
+            calls.clear()
+            one_by_one = [fmu.getReal([r])[0] for r in outs]
+            assert len(calls) == 1 and fmu.getReal(outs) == one_by_one and len(calls) == 1
+            seen[s] = one_by_one
+            fmu.doStep(k * 1e-3, 1e-3)
+            assert fmu.getReal(outs) == one_by_one and len(calls) == 1     # no dynamics: the same
+        assert seen[0.0] != seen[37.25] != seen[12.5]
+        state = fmu.getFMUstate()
+        fmu.setReal([vr["position.s"]], [37.25])
+        assert fmu.getReal(outs) == seen[37.25]
+        fmu.setFMUstate(state)
+        assert fmu.getReal(outs) == seen[12.5]
+        fmu.freeFMUstate(state)
+    finally:
+        del slave.get_real
+        fmu.terminate()
+        fmu.freeInstance()
+
+
 @pytest.mark.parametrize("scenario", ["paper_curve.toml", "measured_track.toml", "text"])
 def test_track_fmu_outputs_are_the_track_model_at_the_wheelsets(track_fmu, md, tmp_path, scenario):
     unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))

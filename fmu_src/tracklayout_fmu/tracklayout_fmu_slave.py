@@ -28,6 +28,12 @@ Code identity as in the FlatWagon slave: the build installs this script as
 `tracklayout_fmu_slave_<hash>` and the track package as `resources/tracklayout_model/`
 imported under a private name read from `resources/tracklayout_build.json`. No numba.
 
+The status bridge answers fmi2GetReal from the value buffer while flags[READY] is up (a call
+through pythonfmu costs microseconds, and hosts such as OMSimulator get one variable per call):
+every change that moves the outputs (position.s, a parameter, a restored state) comes here
+and lowers it (`_stale`), the next get computes them here and raises it. No variable has the
+bridge's input kind, so fmi2SetReal always comes here; fmi2DoStep too (nothing to step).
+
 Memory as in the FlatWagon slave (slave_support.py, shipped next to this file): pythonfmu's
 re-execution of this file at every instantiation gets the class of the first execution, and
 nothing refers back to an instance, so fmi2FreeInstance frees it at once.
@@ -48,10 +54,13 @@ BUILD_INFO = "tracklayout_build.json"
 MODEL_DIR = "tracklayout_model"
 SCENARIO_DIR = "scenarios"
 STATUS_ADDRESS_VR = 0x7FFFFFF0
+VALUES_ADDRESS_VR = 0x7FFFFFF1  # ... "values kinds flags count step publish table": the value buffer
 LIFECYCLE_VR = 0x7FFFFFF2  # get/set_string: the status bridge's note (life-cycle state, time) in FMU states
 DEFAULT_SCENARIO = "scenario.toml"
 DEFAULT_RUN_IN = 20.0      # m, as harness/scenarios/paper_curve.toml
 STATE_VERSION = 3          # 1 had no GUID and was serialised without the bridge's header; 2 no bridge note
+READY = 0                  # flags[READY] up: the outputs in the value buffer are those of position.s now
+N_FLAGS = 5                # as many flags as status_bridge.c indexes (FlatWagon's READY ... STALE)
 W, J = range(1, 5), ("left", "right")
 OUTPUT_NAMES = ([f"track.curvature[{w}]" for w in W] + [f"track.superelevation[{w}]" for w in W]
                 + [f"track.eta_v[{w}].{j}" for w in W for j in J]
@@ -95,7 +104,10 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
             self.version = self._info.get("version")
         except Exception:
             self._load_error = traceback.format_exc()
-        self._values = [0.0] + [0.0] * N_OUT + list(defaults)   # never re-bound: the accessors hold it
+        # never re-bound: the accessors and the status bridge hold them
+        self._values = np.array([0.0] + [0.0] * N_OUT + list(defaults))
+        self._kinds = np.zeros(len(self._values), np.int8)
+        self._flags = np.zeros(N_FLAGS, np.int32)
         self._scenario = DEFAULT_SCENARIO
         self._run_in = DEFAULT_RUN_IN
         self._track = None          # (key, track, start, x_w) of the parsed scenario
@@ -146,6 +158,15 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
         self.register_variable(var, nested=False)
 
     # -- values ---------------------------------------------------------------------------
+    @property
+    def _stale(self):
+        """The outputs in the value buffer are not those of position.s now."""
+        return not self._flags[READY]
+
+    @_stale.setter
+    def _stale(self, stale):
+        self._flags[READY] = 0 if stale else 1
+
     def _set_s(self, x):
         self._values[VR_S] = float(x)
         self._stale = True
@@ -153,16 +174,19 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
     def _set_param(self, vr, x):
         if self._initialised:
             self._error(f"set_real refused: {self.vars[vr].name} is a fixed parameter after initialisation")
-        elif vr == VR_RUN_IN:
+            return
+        if vr == VR_RUN_IN:
             self._run_in = float(x)
         else:
             self._values[vr] = float(x)
+        self._stale = True
 
     def _set_scenario(self, text):
         if self._initialised:
             self._error("set_string refused: track.scenario is a fixed parameter after initialisation")
             return
         self._scenario = str(text)
+        self._stale = True
 
     def _parse(self):
         key = (self._scenario, self._values[VR_L], self._values[VR_L1], self._run_in)
@@ -183,7 +207,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
         else:
             path = text if os.path.isabs(text) else os.path.join(base, text)
             sc = sf.load_scenario(path)
-        l, l1 = self._values[VR_L], self._values[VR_L1]
+        l, l1 = float(self._values[VR_L]), float(self._values[VR_L1])
         x_w = [l + l1, l - l1, -l + l1, -l - l1]
         if not all(map(math.isfinite, x_w)) or not l > l1 > 0:
             raise ValueError(f"wagon.half_base = {l!r} m and bogie.half_wheelbase = {l1!r} m: need "
@@ -202,7 +226,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
 
     def _compute(self):
         _, track, start, x_w = self._parse()
-        s = self._values[VR_S]
+        s = float(self._values[VR_S])
         if not math.isfinite(s):
             raise ValueError(f"position.s = {s!r} is not finite")
         self._values[VR_OUT:VR_OUT + N_OUT] = [float(x) for x in track.fmu_inputs(start + s, x_w)]
@@ -214,12 +238,13 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
             if self._stale and self._failure is None and any(VR_OUT <= vr < VR_OUT + N_OUT for vr in vrs):
                 self._compute()
         except Exception as exc:
-            self._error(f"track outputs at position.s = {self._values[VR_S]!r} m: {exc}")
+            self._error(f"track outputs at position.s = {float(self._values[VR_S])!r} m: {exc}")
         vals = self._values
         unknown = [vr for vr in vrs if not (0 <= vr < len(vals) or vr == VR_RUN_IN)]
         if unknown:     # the status bridge refuses them first
             self._error(f"get_real refused: no real variable with value reference {unknown[0] % 2**32}")
-        return [self._run_in if vr == VR_RUN_IN else vals[vr] if 0 <= vr < len(vals) else math.nan for vr in vrs]
+        return [self._run_in if vr == VR_RUN_IN else float(vals[vr]) if 0 <= vr < len(vals) else math.nan
+                for vr in vrs]
 
     def set_real(self, vrs, values):
         self._begin()
@@ -234,6 +259,8 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
     def get_string(self, vrs):
         self._begin()
         shared = {STATUS_ADDRESS_VR: str(self._status_word.ctypes.data), LIFECYCLE_VR: self._bridge_note,
+                  VALUES_ADDRESS_VR: (f"{self._values.ctypes.data} {self._kinds.ctypes.data} "
+                                      f"{self._flags.ctypes.data} {len(self._values)} 0 0 0"),
                   VR_SCENARIO: self._scenario}
         return [shared.get(vr, "") for vr in vrs]
 
@@ -272,7 +299,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
     _fmu_state_from_bytes = staticmethod(_support.state_from_bytes)
 
     def _get_fmu_state(self):
-        return {"tracklayout_fmu_state": STATE_VERSION, "guid": self._guid, "values": list(self._values),
+        return {"tracklayout_fmu_state": STATE_VERSION, "guid": self._guid, "values": self._values.tolist(),
                 "scenario": self._scenario, "run_in": self._run_in,
                 "initialised": self._initialised, "failure": self._failure, "bridge": self._bridge_note}
 
@@ -294,7 +321,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
             self._error(f"set_fmu_state refused: {why}; the instance is unchanged")
 
     def _restore(self, state):
-        self._values[:] = state["values"]      # in place: the accessors hold the list
+        self._values[:] = state["values"]      # in place: the accessors and the bridge hold it
         self._scenario = state["scenario"]
         self._run_in = state["run_in"]
         self._initialised = state["initialised"]
