@@ -93,13 +93,15 @@ def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
     """The status bridge answers fmi2GetReal from the slave's value buffer while the outputs
     there are those of position.s now: one Python call per new position, however many
     one-variable gets a host makes (OMSimulator: one per connection and per result column,
-    which cost 0.37 ms per step through Python); a new position or a restored state is
+    each of which went through Python before); a new position or a restored state is
     computed afresh."""
     import gc
     unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
     fmu, vr = _track_instance(track_fmu, unzip, md)
     fmu.exitInitializationMode()
-    slave, = [o for o in gc.get_objects() if type(o).__name__ == "TrackLayout" and hasattr(o, "_flags")]
+    fmu.setReal([vr["position.s"]], [-123.25])        # finds this instance's Python slave
+    slave, = [o for o in gc.get_objects() if type(o).__name__ == "TrackLayout" and hasattr(o, "_flags")
+              and o._values[0] == -123.25]
     calls = []
     python_get = slave.get_real
     slave.get_real = lambda vrs: calls.append(list(vrs)) or python_get(vrs)
