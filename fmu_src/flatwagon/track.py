@@ -317,7 +317,7 @@ class _Profiles:
         positions (m), any shape: shape + (8,)."""
         x = (np.asarray(s_wheelsets, float) - self.s[0]) / self.ds
         i = np.minimum(np.maximum(x.astype(np.int64), 0), self.s.size - 2)
-        f = np.clip(x - i, 0.0, 1.0)[..., None]
+        f = np.minimum(np.maximum(x - i, 0.0), 1.0)[..., None]     # not np.clip: see Track.fade
         lo = self.table[i]
         return lo + (self.table[i + 1] - lo) * f
 
@@ -554,15 +554,21 @@ class Track:
                 raise ValueError(f"run-in (start, length) = {run_in!r} m: need a finite start and a length > 0")
         self.run_in = run_in
 
-    def fade(self, s):
-        """(factor, d factor/ds in 1/m) of the run-in at track positions s (m)."""
+    def fade(self, s, slope=True):
+        """(factor, d factor/ds in 1/m) of the run-in at track positions s (m); the factor alone
+        without `slope`."""
         s = np.asarray(s, float)
         if self.run_in is None:
-            return np.ones_like(s), np.zeros_like(s)
+            return (np.ones_like(s), np.zeros_like(s)) if slope else np.ones_like(s)
         s0, length = self.run_in
-        u = np.clip((s - s0) / length, 0.0, 1.0)
+        # minimum/maximum, not np.clip: on the few positions of one step (TrackLayout.fmu
+        # evaluates one per communication step) clip's Python wrapper costs more than the work
+        u = np.minimum(np.maximum((s - s0) / length, 0.0), 1.0)
+        factor = 0.5 * (1 - np.cos(np.pi * u))
+        if not slope:
+            return factor
         inside = (u > 0) & (u < 1)
-        return 0.5 * (1 - np.cos(np.pi * u)), np.where(inside, 0.5 * np.pi / length * np.sin(np.pi * u), 0.0)
+        return factor, np.where(inside, 0.5 * np.pi / length * np.sin(np.pi * u), 0.0)
 
     def inputs(self, s_centre: float, wheelset_x, speed: float) -> TrackInput:
         sw = s_centre + np.asarray(wheelset_x)
@@ -587,7 +593,7 @@ class Track:
         out[..., 4:8] = self.layout.superelevation(sw)
         if self.irregularities is not None:
             val = self.irregularities.sample(sw)                                       # (..., 4, 8)
-            fade = self.fade(sw)[0][..., None]                                         # (..., 4, 1)
+            fade = self.fade(sw, slope=False)[..., None]                               # (..., 4, 1)
             out[..., 8:16] = (fade * val[..., 0:2]).reshape(sw.shape[:-1] + (8,))
             out[..., 16:24] = (fade * val[..., 2:4]).reshape(sw.shape[:-1] + (8,))
         return out
