@@ -89,6 +89,46 @@ def test_track_fmu_passes_fmpy_validation_and_has_the_wagon_inputs_as_outputs(tr
         "resources/tracklayout_model/model.py").decode()
 
 
+def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
+    """The status bridge answers fmi2GetReal from the slave's value buffer while the outputs
+    there are those of position.s now: one Python call per new position, however many
+    one-variable gets a host makes (OMSimulator: one per connection and per result column,
+    each of which went through Python before); a new position or a restored state is
+    computed afresh."""
+    import gc
+    unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
+    fmu, vr = _track_instance(track_fmu, unzip, md)
+    fmu.exitInitializationMode()
+    fmu.setReal([vr["position.s"]], [-123.25])        # finds this instance's Python slave
+    slave, = [o for o in gc.get_objects() if type(o).__name__ == "TrackLayout" and hasattr(o, "_flags")
+              and o._values[0] == -123.25]
+    calls = []
+    python_get = slave.get_real
+    slave.get_real = lambda vrs: calls.append(list(vrs)) or python_get(vrs)
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+    seen = {}
+    try:
+        for k, s in enumerate((0.0, 37.25, 12.5)):
+            fmu.setReal([vr["position.s"]], [s])
+            calls.clear()
+            one_by_one = [fmu.getReal([r])[0] for r in outs]
+            assert len(calls) == 1 and fmu.getReal(outs) == one_by_one and len(calls) == 1
+            seen[s] = one_by_one
+            fmu.doStep(k * 1e-3, 1e-3)
+            assert fmu.getReal(outs) == one_by_one and len(calls) == 1     # no dynamics: the same
+        assert seen[0.0] != seen[37.25] != seen[12.5]
+        state = fmu.getFMUstate()
+        fmu.setReal([vr["position.s"]], [37.25])
+        assert fmu.getReal(outs) == seen[37.25]
+        fmu.setFMUstate(state)
+        assert fmu.getReal(outs) == seen[12.5]
+        fmu.freeFMUstate(state)
+    finally:
+        del slave.get_real
+        fmu.terminate()
+        fmu.freeInstance()
+
+
 @pytest.mark.parametrize("scenario", ["paper_curve.toml", "measured_track.toml", "text"])
 def test_track_fmu_outputs_are_the_track_model_at_the_wheelsets(track_fmu, md, tmp_path, scenario):
     unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
@@ -283,6 +323,45 @@ def test_ssp_passes_fmpy_schema_and_fmu_validation(wagon_fmu, track_fmu, short_s
         ssv = zipfile.ZipFile(default).read(f"resources/{name}").decode()
         assert ssv.count("<ssv:Parameter ") == ssv.count("<ssv:Real ") > 0, ssv
     assert 'startElement="FlatWagon" startConnector="position.s" endElement="TrackLayout"' in ssd
+
+
+def test_ssp_has_no_loop_in_the_graph_hosts_order_their_exchanges_by(short_ssps, tmp_path):
+    """The SSD's connections and the FMUs' ModelStructure (an unknown without `dependencies`
+    depends on every input) are the graphs a master orders its exchanges by, at
+    initialisation (InitialUnknowns) and in steps (Outputs): both acyclic, so no host solves
+    the wagon-track connection as an algebraic loop (OMSimulator iterated one before
+    FlatWagon declared its initial unknowns' dependencies)."""
+    from fmpy.ssp.ssd import find_components, read_ssd
+    ssp = short_ssps["irregular"][0]
+    ssd = read_ssd(str(ssp))
+    edges = {}
+    with zipfile.ZipFile(ssp) as z:
+        for comp in find_components(ssd.system):
+            md = read_model_description(z.extract(comp.source, tmp_path))
+            inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+            for section in ("outputs", "initialUnknowns"):
+                graph = edges.setdefault(section, {})
+                for u in getattr(md, section):
+                    deps = inputs if u.dependencies is None else [v.name for v in u.dependencies]
+                    for d in deps:
+                        graph.setdefault(f"{comp.name}.{d}", set()).add(f"{comp.name}.{u.variable.name}")
+    for graph in edges.values():
+        for c in ssd.system.connections:
+            graph.setdefault(f"{c.startElement}.{c.startConnector}", set()).add(f"{c.endElement}.{c.endConnector}")
+    assert "FlatWagon.track.curvature[1]" in edges["initialUnknowns"]       # the wagon's initial state follows the track
+    for section, graph in edges.items():
+        state = {}          # depth-first search: 1 on the path, 2 done
+
+        def visit(node, path):
+            state[node] = 1
+            for nxt in graph.get(node, ()):
+                assert state.get(nxt) != 1, f"{section}: loop {' -> '.join(path + [node, nxt])}"
+                if nxt not in state:
+                    visit(nxt, path + [node])
+            state[node] = 2
+        for node in list(graph):
+            if node not in state:
+                visit(node, [])
 
 
 def _compare(time, ssp_values, native, rel):
