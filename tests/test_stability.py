@@ -2,6 +2,7 @@
 import csv
 import json
 
+import numpy as np
 import pytest
 
 from flatwagon import Parameters, linear
@@ -143,3 +144,67 @@ def test_grid_bisection_brackets_a_known_threshold_with_few_runs(monkeypatch):
     threshold[0] = 10 * kmh
     cs = st.critical_speed_on_grid(Parameters(), grid)
     assert cs.below_range and len(cs.runs) == 2 and all(cs.hunts(v) for v in grid)
+
+
+def test_stretch_inputs_are_the_tracks_own_with_the_fade_out_mirrored():
+    """stretch_inputs (vectorised, held over a solver step) against the Track's own inputs:
+    on the run-in and the full stretch they are Track.inputs' values and rates; over the
+    fade-out the profile times the mirrored half-cosine, whose rate is the product rule's;
+    beyond it ideal track (zeros)."""
+    from flatwagon.track import Irregularities, Track, TrackLayout
+    irr = Irregularities(400.0, "low", seed=3)
+    x_w = [9.0, 7.0, -7.0, -9.0]
+    start, end, fade, speed = 10.0, 300.0, 20.0, 25.0
+    track = Track(TrackLayout([("tangent", 1000.0)]), irr, run_in=(start, fade))
+    s = [0.0, 15.0, 24.5, 200.0, 290.0]             # before the fade-out reaches any wheelset
+    got = st.stretch_inputs(irr, start, end, fade, s, x_w, speed)
+    for row, sc in zip(got, s):
+        assert row == pytest.approx(track.inputs(sc, x_w, speed).values, abs=1e-15)
+    sc = end + 10.0                                  # all four wheelsets inside the fade-out
+    full = Track(TrackLayout([("tangent", 1000.0)]), irr).inputs(sc, x_w, speed).values
+    u = np.repeat((sc + np.array(x_w) - end) / fade, 2)
+    w, dw = 0.5 * (1 + np.cos(np.pi * u)), -0.5 * np.pi / fade * np.sin(np.pi * u)
+    row = st.stretch_inputs(irr, start, end, fade, [sc], x_w, speed)[0]
+    for lo in (8, 16):
+        assert row[lo:lo + 8] == pytest.approx(w * full[lo:lo + 8], rel=1e-12)
+        assert row[lo + 16:lo + 24] == pytest.approx(w * full[lo + 16:lo + 24] + speed * dw * full[lo:lo + 8],
+                                                     rel=1e-12)
+    assert not st.stretch_inputs(irr, start, end, fade, [end + fade + 10.0], x_w, speed).any()
+
+
+def test_the_irregular_stretch_keeps_the_empty_wagon_on_its_rails_at_80_kmh():
+    """Issue 19: on 500 m of ORE B176 low a wheel of the empty wagon 'lifted' at 72–80 km/h when
+    the irregularities were held over 10 ms (a 0.2 m staircase of the vertical profile); held
+    over a solver step (and at half of it) no wheel leaves its rail, the minimum wheel load is
+    converged (17.7, 18.2, 18.5 kN at holds of 2, 1, 0.5 ms) and the motion on the ideal track
+    after it decays."""
+    p = linear.empty(Parameters({"centre_plate.friction_law": 1}))
+    for step in (5e-4, 2.5e-4):
+        run = st.irregular_run(p.replace(**{"solver.step": step}), 80 * st.KMH)
+        assert run.verdict == "decays", run
+
+
+def test_a_wheel_lift_on_the_stretch_is_reported_apart_not_as_a_critical_speed(monkeypatch):
+    """A stand-in irregular_run that decays below 100 km/h and lifts a wheel from there: the
+    scan gives no critical speed, the lift bracketed (CriticalSpeed.lift), no hunting verdict
+    above it; with a kick that hunts from 130 km/h the lowest of the methods is the kick's,
+    the lift kept."""
+    kmh = 1 / 3.6
+
+    def fake_irregular(params, v, distance, duration):
+        return st.Run(v, "decays" if v < 100 * kmh else "lifts", 0.0, 0.0, duration, "wheel lifted")
+
+    def fake_kick(params, v, kick, duration):
+        return st.Run(v, "decays" if v < 130 * kmh else "limit cycle", 0.0, 0.0, duration)
+    monkeypatch.setattr(st, "irregular_run", fake_irregular)
+    monkeypatch.setattr(st, "kick_run", fake_kick)
+    irr = st.critical_speed(Parameters(), 40 * kmh, 160 * kmh, 20 * kmh, 2 * kmh, method="irregular")
+    assert irr.speed is None and irr.bracket[0] < 100 * kmh <= irr.bracket[1] <= irr.bracket[0] + 2 * kmh
+    assert irr.lift == pytest.approx(100 * kmh, abs=1 * kmh)
+    assert irr.hunts(90 * kmh) is False and irr.hunts(150 * kmh) is None
+    assert "leaves its rail" in str(irr)
+    kick = st.critical_speed(Parameters(), 40 * kmh, 160 * kmh, 20 * kmh, 2 * kmh)
+    name, best = st.lowest({"kick": kick, "irregular": irr})
+    assert name == "kick" and best.speed == kick.speed and best.lift == irr.lift
+    name, best = st.lowest({"irregular": irr})
+    assert name == "irregular" and best.speed is None and best.lift == irr.lift

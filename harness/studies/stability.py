@@ -43,7 +43,7 @@ SAMPLE = 0.01          # s between amplitude samples
 DIED_OUT = 0.01        # of the kick: below this the motion has died out
 DECAY_RATE = 0.02      # 1/s: the amplitude must fall at least this fast over the second half
                        # of the run (time constant ≤ 50 s) to count as decaying
-VERDICTS = ("decays", "limit cycle", "derails")
+VERDICTS = ("decays", "limit cycle", "derails", "lifts")
 
 
 @dataclass
@@ -79,24 +79,28 @@ def kicked_state(sim: Simulator, kick: float) -> None:
     sim.set_state(state)
 
 
-def observe(sim: Simulator, duration: float, scale: float, track=None) -> Run:
-    """Run `sim` on for `duration` (s) (on `track`, a flatwagon.track.Track, or on the inputs
-    it holds) and give the verdict on the wheelsets' lateral motion: it decays when its
-    amplitude over the last window falls below DIED_OUT·scale (m) or has fallen at least at
-    DECAY_RATE since mid-run; a limit cycle otherwise; derails when the run leaves the
-    model's domain."""
+def observe(sim: Simulator, duration: float, scale: float, inputs=None) -> Run:
+    """Run `sim` on for `duration` (s) and give the verdict on the wheelsets' lateral motion: it
+    decays when its amplitude over the last window falls below DIED_OUT·scale (m) or has fallen
+    at least at DECAY_RATE since mid-run; a limit cycle otherwise; derails when the run leaves
+    the model's domain. `inputs`: the track input values (rows of 40, TrackInput layout), each
+    held for an equal part of `duration` (a whole number of them per sample), else the inputs
+    `sim` holds."""
     params = sim.model.params
     speed = params["speed"]
     t0 = sim.t
     n = int(round(duration / SAMPLE))
+    per = 0 if inputs is None else len(inputs) // n
+    if inputs is not None and per * n != len(inputs):
+        raise ValueError(f"{len(inputs)} input rows do not divide into {n} samples of {SAMPLE} s")
     ys = np.empty((n, 4))
     names = [f"wheelset.y[{w + 1}]" for w in range(4)]
     win = min(int(round(window_length(params, speed) / SAMPLE)), n // 2)
-    x_w = sim.model.layout.wheelset_x
     for k in range(n):
         try:
-            if track is not None:
-                sim.set_inputs(track.inputs(speed * sim.t, x_w, speed))
+            for i in range(per):
+                sim.set_input_values(inputs[k * per + i])
+                sim.advance(t0 + (k + (i + 1) / per) * SAMPLE)
             sim.advance(t0 + (k + 1) * SAMPLE)
         except DivergenceError as exc:
             amp = float(np.max(np.ptp(ys[:max(k, 1)], axis=0)) / 2) if k else scale
@@ -156,13 +160,14 @@ class Fold:
 
 
 def ramp_down(params: Parameters, v_start: float, v_min: float = 40 * KMH, step: float = 10 * KMH,
-              tol: float = 2 * KMH, kick: float = 5e-3, duration: float = 20.0) -> Fold:
+              tol: float = 2 * KMH, kick: float = 5e-3, duration: float = 20.0, speeds=None) -> Fold:
     """Step-down method: a limit cycle is started at `v_start` (m/s) by a kick, then the speed
     is stepped down by `step`, each speed for `duration` (s), the Simulator's state carried
     from speed to speed, until the motion decays; bisection between the last two speeds (from
     the state at the higher one) narrows the fold, the speed below which no limit cycle
     exists, to `tol`. On a subcritical bifurcation it lies below the speed where the rest
-    position loses stability."""
+    position loses stability. `speeds` (m/s): step down through these instead, no bisection
+    (the fold bracketed between two of them)."""
     sim = Simulator(params.replace(speed=v_start))
     kicked_state(sim, kick)
     run = observe(sim, duration, kick)
@@ -170,8 +175,11 @@ def ramp_down(params: Parameters, v_start: float, v_min: float = 40 * KMH, step:
     if run.verdict != "limit cycle":
         return Fold(None, (None, v_start), runs)
     hi, sim_hi, lo = v_start, sim, None
-    v = v_start - step
-    while v >= v_min - 1e-9 * v_start:
+    if speeds is None:
+        ladder = np.arange(v_start - step, v_min - 1e-9 * v_start, -step)
+    else:
+        ladder = sorted((float(v) for v in speeds if v < v_start), reverse=True)
+    for v in ladder:
         trial = at_speed(sim_hi, v)
         run = observe(trial, duration, runs[-1].amplitude)
         runs.append(run)
@@ -181,10 +189,9 @@ def ramp_down(params: Parameters, v_start: float, v_min: float = 40 * KMH, step:
         if run.verdict == "derails":
             break
         hi, sim_hi = v, trial
-        v -= step
     if lo is None:
         return Fold(hi, (None, hi), runs)
-    while hi - lo > tol:
+    while speeds is None and hi - lo > tol:
         mid = 0.5 * (lo + hi)
         trial = at_speed(sim_hi, mid)
         run = observe(trial, duration, runs[-1].amplitude)
@@ -196,67 +203,87 @@ def ramp_down(params: Parameters, v_start: float, v_min: float = 40 * KMH, step:
     return Fold(0.5 * (lo + hi), (lo, hi), sorted(runs, key=lambda r: r.speed))
 
 
-class FadedOut:
-    """A Track whose irregularities end: multiplied by 1 up to `end` (m), then by a
-    half-cosine down to 0 over `length` (m) (the mirror image of the Track's run-in, continuous
-    slope), 0 beyond: ideal track after an irregular stretch."""
-
-    def __init__(self, track, end: float, length: float):
-        self.track, self.end, self.length = track, float(end), float(length)
-        self.mirror = Track(track.layout, run_in=(self.end, self.length))
-
-    def inputs(self, s_centre: float, wheelset_x, speed: float):
-        values = self.track.inputs(s_centre, wheelset_x, speed).values.copy()
-        sw = s_centre + np.asarray(wheelset_x)
-        w, dw = (np.tile(np.repeat(x, 2), 2) for x in self.mirror.fade(2 * self.end + self.length - sw))
-        eta = values[8:24].copy()
-        values[8:24] = w * eta
-        values[24:40] = w * values[24:40] - speed * dw * eta        # d(w η)/dt, w' = −fade'
-        return TrackInput(values=values, rates_given=True)
+def stretch_inputs(irregularities, start: float, end: float, fade: float, s_centre, wheelset_x,
+                   speed: float) -> np.ndarray:
+    """Track input values (rows of 40, TrackInput layout) of tangent track whose
+    `irregularities` are faded in by a half-cosine over `fade` (m) from `start` (m) and out
+    over `fade` from `end` (continuous slope both ways; ideal track beyond), with the wagon's
+    centre at the positions `s_centre` (m) and its wheelsets at `wheelset_x` (m) from it."""
+    sw = np.asarray(s_centre, float)[:, None] + np.asarray(wheelset_x, float)        # (n, 4)
+    w_in, dw_in = Track(None, run_in=(start, fade)).fade(sw)
+    w_out, dw_out = Track(None, run_in=(end, fade)).fade(2 * end + fade - sw)          # mirror image
+    w, dw = (np.repeat(x, 2, axis=1) for x in (w_in * w_out, dw_in * w_out - w_in * dw_out))
+    val = irregularities.sample(sw)                                                    # (n, 4, 8)
+    out = np.zeros((sw.shape[0], 40))
+    for lo, col in ((8, 0), (16, 2)):           # eta_v (z_L, z_R), eta_h (y_L, y_R); wheelset-major
+        eta = val[:, :, col:col + 2].reshape(-1, 8)
+        slope = val[:, :, col + 4:col + 6].reshape(-1, 8)
+        out[:, lo:lo + 8] = w * eta
+        out[:, lo + 16:lo + 24] = speed * (w * slope + dw * eta)                        # d(w eta)/dt
+    return out
 
 
 def irregular_run(params: Parameters, speed: float, distance: float = 500.0, duration: float = 20.0,
                   level: str = "low", seed: int = 1, scale: float = 1.0) -> Run:
     """Irregular-track method: from the equilibrium, `distance` (m) of tangent track with `level`
-    irregularities (flatwagon.track spectra, ORE B176 "low" by default, times `scale`), faded in and out over
-    20 m, then `duration` (s) of ideal track once the last wheelset has left them, on which
-    the verdict is given (observe, scale: the wheelsets' amplitude when they left)."""
+    irregularities (flatwagon.track spectra, ORE B176 "low" by default, times `scale`), faded
+    in and out over 20 m, then `duration` (s) of ideal track once the last wheelset has left
+    them, on which the verdict is given (observe, scale: the wheelsets' amplitude when they
+    left). The irregularities are held over one solver step (solver.step), so they converge
+    with it; held over 10 ms (0.2 m at 72 km/h) their staircase lifted a wheel of the empty
+    wagon. A wheel that leaves its rail on the stretch is the verdict "lifts" (its message
+    kept), not hunting: the stretch's answer on running safety, not on stability."""
     sim = Simulator(params.replace(speed=speed))
     fade, x_w = 20.0, sim.model.layout.wheelset_x
     start = float(np.max(x_w)) + 1.0            # every wheelset on perfect track at t = 0
     end = start + fade + distance
-    total = end + fade - float(np.min(x_w)) + speed * duration + 100.0
-    track = FadedOut(Track(TrackLayout([("tangent", total)]), Irregularities(end + fade, level, seed=seed, scale=scale),
-                           run_in=(start, fade)), end, fade)
-    excite = observe(sim, (end + fade - float(np.min(x_w))) / speed, 1.0, track)
+    stretch = int(math.ceil((end + fade - float(np.min(x_w))) / speed / SAMPLE)) * SAMPLE
+    per = max(1, int(round(SAMPLE / sim.step)))
+    t = (np.arange(int(round(stretch / SAMPLE)) * per) + 0.5) * (SAMPLE / per)   # mid-hold times
+    inputs = stretch_inputs(Irregularities(end + fade, level, seed=seed, scale=scale), start, end, fade,
+                            speed * t, x_w, speed)
+    excite = observe(sim, stretch, 1.0, inputs)
     if excite.verdict == "derails":
-        return excite
-    return observe(sim, duration, max(excite.amplitude, 1e-4), track)
+        return Run(speed, "lifts", excite.amplitude, excite.trend, excite.time, excite.message)
+    sim.set_input_values(np.zeros(40))
+    return observe(sim, duration, max(excite.amplitude, 1e-4))
 
 
 @dataclass
 class CriticalSpeed:
-    speed: float | None         # m/s, midpoint of the bracket; None: decays over the whole range
+    speed: float | None         # m/s, midpoint of the bracket; None: no hunting found in the range
     bracket: tuple              # (decays, does not decay) m/s; (None, v_min) below the range
     runs: list = field(default_factory=list)   # every Run, by speed
+    lift: float | None = None   # m/s: a wheel leaves its rail on the irregular stretch from here
+                                # (midpoint of the bracket (decays, lifts)); no verdict above
 
     @property
     def below_range(self):
         return self.bracket[0] is None
 
     def hunts(self, v: float) -> bool | None:
-        """Whether the motion after the kick does not decay at `v` (m/s), as far as the bracket
-        tells (one threshold: decay below it, none above); None inside the bracket or above a
-        range that decayed throughout."""
+        """Whether the motion does not decay at `v` (m/s), as far as the bracket tells (one
+        threshold: decay below it, none above); None inside the bracket, above a range that
+        decayed throughout, or above a wheel lift (no verdict on hunting there)."""
         lo, hi = self.bracket
         eps = 1e-9 * max(abs(v), 1.0)
         if self.speed is None:
-            return False if v <= hi + eps else None
+            top = hi if self.lift is None else lo
+            return False if top is not None and v <= top + eps else None
         if v >= hi - eps:
             return True
         return False if lo is not None and v <= lo + eps else None
 
     def __str__(self):
+        if self.lift is None:
+            return self._hunting()
+        lift = f"a wheel leaves its rail on the irregular stretch from {self.lift * 3.6:.1f} km/h"
+        if self.speed is not None:
+            return f"{self._hunting()}; {lift}"
+        below = "at every speed below" if self.below_range else f"up to {self.bracket[0] * 3.6:.1f} km/h"
+        return f"no hunting {below}; {lift} (at {self.bracket[1] * 3.6:.1f})"
+
+    def _hunting(self):
         if self.speed is None:
             return f"decays up to {self.bracket[1] * 3.6:.0f} km/h"
         if self.below_range:
@@ -271,7 +298,9 @@ def critical_speed(params: Parameters, v_min: float = 40 * KMH, v_max: float = 1
     """Lowest speed in [v_min, v_max] (m/s) at which the motion after the kick (method "kick",
     kick_run) or after `distance` (m) of irregular track (method "irregular", irregular_run)
     does not decay: scan upward in `step`, then bisect to `tol`. (A scan can step over a
-    window of stability or instability narrower than `step`.)"""
+    window of stability or instability narrower than `step`.) When the bracket's upper run is
+    a wheel lift on the irregular stretch, that is the result (CriticalSpeed.lift), not a
+    critical speed."""
     if method not in ("kick", "irregular"):
         raise ValueError(f"method must be 'kick' or 'irregular', not {method!r}")
     if not 0 < v_min < v_max:
@@ -294,51 +323,87 @@ def critical_speed(params: Parameters, v_min: float = 40 * KMH, v_max: float = 1
         lo = float(v)
     else:
         return CriticalSpeed(None, (v_min, v_max), sorted(runs, key=lambda r: r.speed))
-    if lo is None:
-        return CriticalSpeed(hi, (None, hi), runs)
-    while hi - lo > tol:
+    while lo is not None and hi - lo > tol:
         mid = 0.5 * (lo + hi)
         if unstable(mid):
             hi = mid
         else:
             lo = mid
-    return CriticalSpeed(0.5 * (lo + hi), (lo, hi), sorted(runs, key=lambda r: r.speed))
+    runs.sort(key=lambda r: r.speed)
+    return bracketed(lo, hi, runs)
 
 
-def critical_speed_on_grid(params: Parameters, speeds, kick: float = 5e-3,
-                           duration: float = 20.0) -> CriticalSpeed:
-    """The critical speed bracketed between two neighbours of the grid `speeds` (m/s, sorted),
-    by bisection: the two ends first, then, if the lowest decays and the highest does not,
-    halving the index interval; 2 + ⌈log₂(n − 1)⌉ runs at most for n speeds. Every grid speed
-    gets a verdict under the assumption of one threshold (decay at every speed below the
-    critical one, at none above): ends that both decay mean decay throughout, a lowest speed
-    that does not decay means no decay anywhere (conservative if the highest did decay). Unlike
-    the upward scan of critical_speed, this can miss a window of the other verdict."""
+def bracketed(lo: float | None, hi: float, runs: list) -> CriticalSpeed:
+    """The CriticalSpeed of a bracket (`lo` decays or None, `hi` does not decay; m/s): a
+    critical speed, or a wheel lift when the run at `hi` is one (no verdict on hunting there)."""
+    top = next(r for r in runs if r.speed == hi)
+    mid = hi if lo is None else 0.5 * (lo + hi)
+    if top.verdict == "lifts":
+        return CriticalSpeed(None, (lo, hi), runs, lift=mid)
+    return CriticalSpeed(mid, (lo, hi), runs)
+
+
+def critical_speed_on_grid(params: Parameters, speeds, kick: float = 5e-3, duration: float = 20.0,
+                           method: str = "kick", distance: float = 500.0) -> CriticalSpeed:
+    """The critical speed bracketed between two neighbours of the grid `speeds` (m/s, sorted).
+    Methods "kick" and "irregular" by bisection: the two ends first, then, if the lowest
+    decays and the highest does not, halving the index interval; 2 + ⌈log₂(n − 1)⌉ runs at most
+    for n speeds. Every grid speed gets a verdict under the assumption of one threshold (decay
+    at every speed below the critical one, at none above): ends that both decay mean decay
+    throughout, a lowest speed that does not decay means no decay anywhere (conservative if the
+    highest did decay). Unlike the upward scan of critical_speed, this can miss a window of
+    the other verdict. Method "ramp": a limit cycle kicked at the highest speed, stepped down
+    the grid with its state (ramp_down) until it dies; no limit cycle there: decay throughout."""
     speeds = [float(v) for v in speeds]
     if not speeds or any(b <= a for a, b in zip(speeds, speeds[1:])) or speeds[0] <= 0:
         raise ValueError(f"speeds must be positive and increasing (m/s), got {speeds!r}")
+    if method == "ramp":
+        steps = [b - a for a, b in zip(speeds, speeds[1:])]
+        fold = ramp_down(params, speeds[-1], v_min=speeds[0], step=max(steps, default=1.0), tol=min(steps, default=1.0),
+                         kick=kick, duration=duration, speeds=speeds)
+        if fold.speed is None:
+            return CriticalSpeed(None, (speeds[0], speeds[-1]), fold.runs)
+        return CriticalSpeed(fold.speed, fold.bracket, fold.runs)
+    if method not in ("kick", "irregular"):
+        raise ValueError(f"method must be one of {METHODS}, not {method!r}")
     runs = []
 
     def decays(i):
-        runs.append(kick_run(params, speeds[i], kick, duration))
+        runs.append(kick_run(params, speeds[i], kick, duration) if method == "kick"
+                    else irregular_run(params, speeds[i], distance, duration))
         return runs[-1].verdict == "decays"
 
     lo, hi = 0, len(speeds) - 1     # indices: decays at lo, not at hi
     top_decays = hi == 0 or decays(hi)
     if not decays(lo):
-        cs = CriticalSpeed(speeds[0], (None, speeds[0]), runs)
-    elif top_decays:
-        cs = CriticalSpeed(None, (speeds[0], speeds[-1]), runs)
+        return bracketed(None, speeds[0], sorted(runs, key=lambda r: r.speed))
+    if top_decays:
+        return CriticalSpeed(None, (speeds[0], speeds[-1]), sorted(runs, key=lambda r: r.speed))
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if decays(mid):
+            lo = mid
+        else:
+            hi = mid
+    return bracketed(speeds[lo], speeds[hi], sorted(runs, key=lambda r: r.speed))
+
+
+def lowest(by_method: dict) -> tuple[str | None, CriticalSpeed]:
+    """(method, CriticalSpeed) of the lowest critical speed among `by_method` (name →
+    CriticalSpeed): the nonlinear critical speed of the case. No method found one: the lowest
+    wheel lift if any method met one, else decay throughout (the first method's range). The
+    lowest lift of any method is kept in `lift` either way."""
+    found = [(cs.speed, name) for name, cs in by_method.items() if cs.speed is not None]
+    lifts = [(cs.lift, name) for name, cs in by_method.items() if cs.lift is not None]
+    if found:
+        name = min(found)[1]
+    elif lifts:
+        name = min(lifts)[1]
     else:
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if decays(mid):
-                lo = mid
-            else:
-                hi = mid
-        cs = CriticalSpeed(0.5 * (speeds[lo] + speeds[hi]), (speeds[lo], speeds[hi]), runs)
-    runs.sort(key=lambda r: r.speed)
-    return cs
+        name = next(iter(by_method))
+    cs = by_method[name]
+    best = CriticalSpeed(cs.speed, cs.bracket, cs.runs, min(lifts)[0] if lifts else None)
+    return (name if (found or lifts) else None), best
 
 
 @dataclass
@@ -369,41 +434,45 @@ def _linear(params, v_min, v_max, step, tol, friction):
 METHODS = ("kick", "ramp", "irregular")
 
 
-def method_speed(params: Parameters, method: str, options: dict):
-    """(critical speed (m/s) or None, bracket, text, runs) of one method: the kick and the
-    irregular stretch by critical_speed, the ramp-down from a limit cycle started at v_max by
-    ramp_down (its fold)."""
+def method_speed(params: Parameters, method: str, options: dict) -> tuple[CriticalSpeed, str]:
+    """(CriticalSpeed, text) of one method: the kick and the irregular stretch by
+    critical_speed, the ramp-down from a limit cycle started at v_max by ramp_down (its fold;
+    no limit cycle at v_max: decay throughout, as far as this method tells)."""
     opts = dict(options)
     if method == "ramp":
-        fold = ramp_down(params, opts.pop("v_max", 160 * KMH), **{k: v for k, v in opts.items() if k != "distance"})
-        return fold.speed, fold.bracket, str(fold), fold.runs
+        v_max = opts.pop("v_max", 160 * KMH)
+        fold = ramp_down(params, v_max, **{k: v for k, v in opts.items() if k != "distance"})
+        if fold.speed is None:
+            return CriticalSpeed(None, (opts.get("v_min", 40 * KMH), v_max), fold.runs), str(fold)
+        return CriticalSpeed(fold.speed, fold.bracket, fold.runs), str(fold)
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
     cs = critical_speed(params, method=method, **opts)
-    return cs.speed, cs.bracket, str(cs), cs.runs
+    return cs, str(cs)
 
 
-def study_case(case: Case, options: dict, methods=("kick",)) -> dict:
+def study_case(case: Case, options: dict, methods=("kick",), with_linear: bool = True) -> dict:
     """Time-domain critical speed of one case by each of `methods` and the lowest of them (the
-    nonlinear critical speed), and the linear values (sliding limit: friction free; stuck
-    limit: friction stuck) with the same speed range, scan step and tolerance."""
-    by_method, runs = {}, []
+    nonlinear critical speed; a wheel lift on the irregular stretch reported apart), and the
+    linear values (sliding limit: friction free; stuck limit: friction stuck) with the same
+    speed range, scan step and tolerance (unless `with_linear` is false)."""
+    by_method, found, runs = {}, {}, []
     for method in methods:
-        speed, bracket, text, method_runs = method_speed(case.params, method, options)
-        by_method[method] = {"critical_speed": speed, "bracket": bracket, "text": text}
-        runs += [{**asdict(r), "method": method} for r in method_runs]
-    found = [(m["critical_speed"], name) for name, m in by_method.items() if m["critical_speed"] is not None]
-    lowest = min(found) if found else (None, None)
+        cs, text = method_speed(case.params, method, options)
+        found[method] = cs
+        by_method[method] = {"critical_speed": cs.speed, "bracket": cs.bracket, "text": text, "lift": cs.lift}
+        runs += [{**asdict(r), "method": method} for r in cs.runs]
+    name, best = lowest(found)
     grid = [options.get(k, d) for k, d in (("v_min", 40 * KMH), ("v_max", 160 * KMH), ("step", 20 * KMH),
                                             ("tol", 2 * KMH))]
-    sliding, sliding_text = _linear(case.params, *grid, "sliding")
-    stuck, stuck_text = _linear(case.params, *grid, "stuck")
-    text = (f"{lowest[0] * 3.6:.1f} km/h ({lowest[1]})" if lowest[0] is not None
+    sliding, sliding_text = _linear(case.params, *grid, "sliding") if with_linear else (None, "")
+    stuck, stuck_text = _linear(case.params, *grid, "stuck") if with_linear else (None, "")
+    text = (f"{best.speed * 3.6:.1f} km/h ({name})" if best.speed is not None
             else "; ".join(m["text"] for m in by_method.values()))
     return {"case": case.name, "cargo_mass": case.params["cargo.mass"],
             "shift_x": case.params["cargo.shift_x"], "shift_y": case.params["cargo.shift_y"],
-            "critical_speed": lowest[0], "lowest_method": lowest[1], "text": text,
-            "methods": by_method, "runs": runs,
+            "critical_speed": best.speed, "lowest_method": name if best.speed is not None else None,
+            "lift": best.lift, "text": text, "methods": by_method, "runs": runs,
             "linear_sliding": sliding, "linear_sliding_text": sliding_text,
             "linear_stuck": stuck, "linear_stuck_text": stuck_text}
 
