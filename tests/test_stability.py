@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from flatwagon import Parameters, linear
+from flatwagon.parameters import BY_NAME
 from flatwagon.simulator import Simulator
 from flatwagon_harness.studies import stability as st
 from flatwagon_harness.cli import main
@@ -208,3 +209,22 @@ def test_a_wheel_lift_on_the_stretch_is_reported_apart_not_as_a_critical_speed(m
     assert name == "kick" and best.speed == kick.speed and best.lift == irr.lift
     name, best = st.lowest({"irregular": irr})
     assert name == "irregular" and best.speed is None and best.lift == irr.lift
+
+
+def test_sensitivity_varies_each_parameter_by_its_factors_for_both_cases(tmp_path, capsys):
+    """`flatwagon stability --sensitivity` (here one parameter, short runs): the base and each
+    factor for the empty and the loaded centred wagon, each row's value the factor times the
+    default, every case run by the one method asked, and the markdown table written."""
+    rows = st.sensitivity(parameters=("side_bearer.gap",), factors=(0.5, 2.0), method="ramp", workers=1,
+                          v_min=100 * st.KMH, v_max=120 * st.KMH, step=20 * st.KMH, tol=20 * st.KMH,
+                          duration=3.0)
+    gap = Parameters()["side_bearer.gap"]
+    assert [(r["parameter"], r["factor"], r["case"]) for r in rows] == [
+        (None, 1.0, "empty"), (None, 1.0, "loaded centred"),
+        ("side_bearer.gap", 0.5, "empty"), ("side_bearer.gap", 0.5, "loaded centred"),
+        ("side_bearer.gap", 2.0, "empty"), ("side_bearer.gap", 2.0, "loaded centred")]
+    assert [r["value"] for r in rows[2:]] == [pytest.approx(f * gap) for f in (0.5, 0.5, 2.0, 2.0)]
+    assert all(list(r["methods"]) == ["ramp"] and r["runs"] for r in rows)
+    table = st.sensitivity_table(rows)
+    assert table.count("\n") == 2 + 3 and "side_bearer.gap | 0.5 |" in table
+    assert all(name in BY_NAME for name in st.SENSITIVITY)

@@ -487,19 +487,21 @@ def overall(criteria: list[dict]) -> dict:
 
 def hunting_criterion(speed: float, cs) -> dict:
     """stability.hunting at `speed` (m/s) from the tangent-track critical speed `cs`
-    (studies/stability.py, CriticalSpeed, bracketed on a grid of kick runs): passes where the
-    motion after the kick decays. Utilisation = speed / critical speed (the bracket's midpoint; inf
+    (studies/stability.py, CriticalSpeed, bracketed on a grid of speeds, the lowest of the
+    kick, ramp-down and irregular-stretch methods): passes where the motion decays. Utilisation = speed / critical speed (the bracket's midpoint; inf
     when the motion decays at none of the grid's speeds); None when it decays over the whole
     grid (the critical speed lies above it: nothing to rank) or the speed lies in the bracket."""
     hunts = cs.hunts(speed)
     util = None if hunts is None or cs.speed is None else (math.inf if cs.below_range else speed / cs.speed)
     return {"id": "stability.hunting", "group": "stability",
-            "what": "running stability: the motion after a lateral kick on tangent track decays",
+            "what": "running stability: the motion on tangent track decays (after a kick, as a limit cycle is "
+                    "ramped down, after an irregular stretch)",
             "source": "time-domain nonlinear critical speed (Polach 2006; docs/stability.md); EN 14363:2016 "
                       "running stability asks for a stable run at the test speeds",
-            "processing": "constant-speed runs after a 5 mm kick of the wheelsets, amplitude of the wheelsets' lateral "
-                          "motion over two kinematic periods, decay rate over the second half "
-                          "(harness/studies/stability.py), bisected on the map's speeds",
+            "processing": "constant-speed runs after a 5 mm kick of the wheelsets, stepped down from a limit cycle, "
+                          "and after 500 m of ORE B176 low; amplitude of the wheelsets' lateral motion over two "
+                          "kinematic periods, decay rate over the second half (harness/studies/stability.py), "
+                          "bisected on the grid's speeds, the lowest of the three",
             "value": speed * 3.6, "limit": None if cs.speed is None else cs.speed * 3.6, "sense": "<=",
             "unit": "km/h", "utilisation": util, "passed": None if hunts is None else not hunts,
             "where": {"signal": str(cs), "time_s": None, "track_s_m": None}}

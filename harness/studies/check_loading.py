@@ -5,8 +5,9 @@ of docs/assessment.md ("The test programme") on the FMU, for `flatwagon check-lo
     print(format_result(res))
 
 The programme (tangent track up to the speed, curves of both hands at the cant-deficiency
-limit and below the balance speed, tangent at 1.1 times the speed for running stability) runs
-as a sweep (studies/sweep.py: dask workers, one table); every run is assessed by
+limit and below the balance speed, tangent at 1.1 times the speed for running stability: EN
+14363's instability criterion on its irregular track, and the time-domain critical speed, the
+lowest of the kick, ramp-down and irregular-stretch methods, on the native model) runs as a sweep (studies/sweep.py: dask workers, one table); every run is assessed by
 studies/assessment.py. The verdict is PASS only when the rules and every criterion of every
 run pass, and the limiting criterion is the one of the highest utilisation.
 """
@@ -20,6 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from ..run.limits import LIMITS, G, Limits, describe_overrides
+from .assessment import add_criterion, hunting_criterion
+from .stability import KMH, lowest_on_grid
 from .sweep import Sweep, run_sweep, write_table
 
 DESIGN_SPEED_KMH = 120.0          # design speed of the flat wagon 13-4012
@@ -29,7 +32,8 @@ EXCESS_FACTOR = 0.7               # curve runs below the balance speed (cant exc
 TANGENT_FRACTIONS = (0.5, 0.75, 1.0)
 STABILITY_FACTOR = 1.1
 IRREGULARITIES = {"spectrum": "ORE-B176-low", "seed": 1}
-STABILITY_CRITERIA = ("run.completed", "1520.derailment", "en.instability")
+STABILITY_CRITERIA = ("run.completed", "1520.derailment", "en.instability", "stability.hunting")
+HUNTING_TOP_KMH = 160.0           # the ramp-down's start (flatwagon stability's default top speed)
 
 
 def programme(speed_max: float, quick: bool = False) -> list[dict]:
@@ -84,6 +88,19 @@ class Programme(Sweep):
 
     def scenario_dict(self, point: dict) -> dict:
         return scenario_dict(point, self.plan, self.quick, self.limits)
+
+
+def hunting(plan: dict, speed_kmh: float, quick: bool = False) -> dict:
+    """stability.hunting of the stability case: the lowest of the kick, ramp-down (from
+    HUNTING_TOP_KMH) and irregular-stretch methods (studies/stability.py) on the native model of
+    the plan at the case's speed, next to the run's EN 14363 instability criterion on irregular
+    track (quick: 5 s runs, 100 m stretch)."""
+    from flatwagon import Parameters
+    params = Parameters({**plan, "solver.step": 5e-4})
+    speeds = sorted({speed_kmh, max(speed_kmh, HUNTING_TOP_KMH)})
+    opts = {"duration": 5.0, "distance": 100.0} if quick else {}
+    _, cs, _ = lowest_on_grid(params, [v * KMH for v in speeds], **opts)
+    return hunting_criterion(speed_kmh * KMH, cs)
 
 
 def rules(plan: dict, params, lim: Limits | None = None) -> list[dict]:
@@ -177,6 +194,9 @@ def check_loading(plan: dict, speed_max: float, *, quick=False, workers=None, sc
     prog = Programme(plan, speed_max, quick, limits)
     t0 = time.perf_counter()
     rows = run_sweep(prog, fmu, workers=workers, scheduler=scheduler, client=client, progress=progress)
+    for r in rows:
+        if r.get("case") == "stability" and r.get("assess.verdict") is not None:
+            add_criterion(r, hunting(plan, r["speed_kmh"], quick))
     wall = time.perf_counter() - t0
     rule_crit = rules(plan, params, lim)
     res = {"plan": plan, "speed_max_kmh": speed_max, "quick": quick, "runs": len(rows), "wall_time_s": wall,

@@ -25,8 +25,8 @@ STUDY_FIGURES = {
 }
 
 BAND_SIGMAS = 2.0
-# the verdicts of a kick run (studies/stability.py, VERDICTS)
-VERDICT_COLOURS = {"decays": "tab:green", "limit cycle": "tab:orange", "derails": "tab:red"}
+# the verdicts of a stability run (studies/stability.py, VERDICTS), mildest first
+VERDICT_COLOURS = {"decays": "tab:green", "limit cycle": "tab:orange", "lifts": "tab:purple", "derails": "tab:red"}
 
 
 def band_edge(row, name, sign):
@@ -104,8 +104,10 @@ def plot_study(rows, out, *, ax_ref, k_min, yq_max, ay_rule, ax_rule, admissible
 
 def plot_stability_map(smap, speeds_kmh, path, *, ay_rule, study_speeds):
     """The tangent-track stability map: one panel per A_x, the verdict at every grid speed over
-    A_y (filled: a kick run; hollow: implied by the bracket), the critical speed (bracket
-    midpoint) as a line, the study's speed range shaded."""
+    A_y (filled: the worst verdict of the runs of any method there; hollow: implied by the
+    bracket of the lowest method), the critical speed (bracket midpoint) as a line, the study's
+    speed range shaded."""
+    rank = list(VERDICT_COLOURS)
     xs = sorted({e["cargo.shift_x"] for e in smap})
     fig, axes = plt.subplots(1, len(xs), figsize=(3.2 * len(xs) + 0.6, 3.6), sharey=True, squeeze=False)
     for ax, x in zip(axes[0], xs):
@@ -114,8 +116,11 @@ def plot_stability_map(smap, speeds_kmh, path, *, ay_rule, study_speeds):
         crit = []
         for e in entries:
             ay = e["cargo.shift_y"] * 1e3
-            cs = CriticalSpeed(e["critical_speed"], tuple(e["bracket"]))
-            ran = {round(r["speed"] / KMH, 6): r["verdict"] for r in e["runs"]}
+            cs = CriticalSpeed(e["critical_speed"], tuple(e["bracket"]), lift=e.get("lift"))
+            ran = {}
+            for r in e["runs"]:
+                v = round(r["speed"] / KMH, 6)
+                ran[v] = max(ran.get(v, "decays"), r["verdict"], key=rank.index)
             for v in speeds_kmh:
                 verdict = ran.get(round(v, 6))
                 if verdict is not None:
@@ -137,8 +142,8 @@ def plot_stability_map(smap, speeds_kmh, path, *, ay_rule, study_speeds):
     handles += [plt.Line2D([], [], marker="o", ls="", mfc="none", color="grey", label="implied by the bracket"),
                 plt.Line2D([], [], color="k", lw=1, label="critical speed (bracket midpoint)")]
     axes[0, -1].legend(handles=handles, fontsize=6, loc="lower right")
-    fig.suptitle("tangent track, 63 t: motion after a 5 mm lateral kick (grey band: the curve study's speeds; "
-                 "dotted: loading rules)", fontsize=8)
+    fig.suptitle("tangent track, 63 t: lowest of kick (5 mm), ramp-down and irregular stretch (grey band: the curve "
+                 "study's speeds; dotted: loading rules)", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -168,7 +173,8 @@ def plot_stability(rows, path, options):
     ax.set_xlim(options["v_min"] * 3.6 - 10, options["v_max"] * 3.6 + 10)
     ax.set_xlabel("speed (km/h)")
     ax.grid(alpha=0.3)
-    ax.set_title(f"tangent track, kick {options['kick'] * 1e3:g} mm, {options['duration']:g} s runs", fontsize=9)
+    ax.set_title(f"tangent track, kick {options['kick'] * 1e3:g} mm, {options['duration']:g} s runs; "
+                 "| the lowest of the methods", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

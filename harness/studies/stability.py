@@ -44,6 +44,7 @@ DIED_OUT = 0.01        # of the kick: below this the motion has died out
 DECAY_RATE = 0.02      # 1/s: the amplitude must fall at least this fast over the second half
                        # of the run (time constant ≤ 50 s) to count as decaying
 VERDICTS = ("decays", "limit cycle", "derails", "lifts")
+METHODS = ("kick", "ramp", "irregular")
 
 
 @dataclass
@@ -406,6 +407,13 @@ def lowest(by_method: dict) -> tuple[str | None, CriticalSpeed]:
     return (name if (found or lifts) else None), best
 
 
+def lowest_on_grid(params: Parameters, speeds, methods=METHODS, **options) -> tuple[str | None, CriticalSpeed, dict]:
+    """critical_speed_on_grid by each of `methods` (options: kick, duration, distance) and the
+    lowest of them (lowest): (its method, its CriticalSpeed, {method: CriticalSpeed})."""
+    by_method = {m: critical_speed_on_grid(params, speeds, method=m, **options) for m in methods}
+    return (*lowest(by_method), by_method)
+
+
 @dataclass
 class Case:
     name: str
@@ -430,8 +438,6 @@ def _linear(params, v_min, v_max, step, tol, friction):
         return None, f"stable to {v_max * 3.6:.0f} km/h"
     return c.speed, ("≤ " if c.below_range else "") + f"{c.speed * 3.6:.1f} km/h"
 
-
-METHODS = ("kick", "ramp", "irregular")
 
 
 def method_speed(params: Parameters, method: str, options: dict) -> tuple[CriticalSpeed, str]:
@@ -477,14 +483,15 @@ def study_case(case: Case, options: dict, methods=("kick",), with_linear: bool =
             "linear_stuck": stuck, "linear_stuck_text": stuck_text}
 
 
-def stability_study(case_list: list[Case], workers: int | None = None, methods=("kick",), **options) -> list[dict]:
+def stability_study(case_list: list[Case], workers: int | None = None, methods=("kick",), with_linear: bool = True,
+                    **options) -> list[dict]:
     """study_case for every case by `methods`, in `workers` processes (1: in this process)."""
     if workers == 1:
-        return [study_case(c, options, methods) for c in case_list]
+        return [study_case(c, options, methods, with_linear) for c in case_list]
     ctx = multiprocessing.get_context("spawn")   # numba and fork do not mix
     with concurrent.futures.ProcessPoolExecutor(workers, mp_context=ctx) as pool:
         n = len(case_list)
-        return list(pool.map(study_case, case_list, [options] * n, [methods] * n))
+        return list(pool.map(study_case, case_list, [options] * n, [methods] * n, [with_linear] * n))
 
 
 def write_runs(rows, path):
@@ -500,3 +507,43 @@ def write_runs(rows, path):
                             round(run["speed"] * 3.6, 3),
                             run["verdict"], round(run["amplitude"] * 1e3, 4), round(run["trend"], 4),
                             run["time"], run["message"]])
+
+
+# the estimated (E) parameters that can move the critical speed (docs/stability.md, "Sensitivity")
+SENSITIVITY = ("central.preslip_stiffness_z", "central.preslip_stiffness_y", "central.preslip_stiffness_yaw",
+               "centre_plate.preslip_stiffness", "pedestal.preslip_stiffness", "central.stiffness_yaw",
+               "central.wedge_lever", "centre_plate.friction_coefficient", "side_bearer.friction_coefficient",
+               "side_bearer.gap", "pedestal.clearance", "pedestal.friction_coefficient")
+
+
+def sensitivity(base: Parameters | None = None, parameters=SENSITIVITY, factors=(0.5, 2.0), method: str = "ramp",
+                workers: int | None = 2, **options) -> list[dict]:
+    """The critical speed of the empty and the loaded centred wagon by `method` (options as for
+    stability_study) on `base` and with each of `parameters` times each of `factors`: one row
+    per (parameter, factor, case), the base first (parameter None, factor 1)."""
+    base = base or Parameters()
+    variants = [(None, 1.0)] + [(name, f) for name in parameters for f in factors]
+    tasks = []
+    for name, f in variants:
+        p = base if name is None else base.updated({name: f * base[name]})
+        tasks += [(name, f, Case("empty", linear.empty(p))), (name, f, Case("loaded centred", p))]
+    rows = stability_study([c for _, _, c in tasks], workers, methods=(method,), with_linear=False, **options)
+    return [{"parameter": name, "factor": f, "value": None if name is None else f * base[name], **r}
+            for (name, f, _), r in zip(tasks, rows)]
+
+
+def sensitivity_table(rows) -> str:
+    """The markdown table of sensitivity(): per parameter and factor the critical speed (km/h) of
+    the empty and the loaded centred wagon ("> v" where no hunting was found up to v)."""
+    def cell(r):
+        if r["critical_speed"] is not None:
+            return f"{r['critical_speed'] * 3.6:.1f}"
+        return next(iter(r["methods"].values()))["text"]
+    by = {}
+    for r in rows:
+        by.setdefault((r["parameter"], r["factor"], r["value"]), {})[r["case"]] = cell(r)
+    lines = ["| parameter | factor | value | empty (km/h) | loaded centred (km/h) |", "|---|---|---|---|---|"]
+    for (name, f, value), c in by.items():
+        lines.append(f"| {name or 'as estimated'} | {f:g} | {'' if value is None else f'{value:g}'} | "
+                     f"{c.get('empty', '')} | {c.get('loaded centred', '')} |")
+    return "\n".join(lines) + "\n"

@@ -9,9 +9,9 @@ ORE B176 low irregularities, speeds 50–90 km/h, longitudinal shifts A_x ∈ {0
 (centred, the 10 t bogie-difference limit, twice it) × lateral A_y from −0.2 to +0.2 m
 (+ = left = toward the inner rail; the rule allows ≤ 0.1 m). Each run is evaluated over the
 steady part of the curve (every wheelset on the circular curve, 20 m after entry): mean, std,
-min, max. Every loading of the grid also gets a tangent-track stability map: the verdict of a
-constant-speed run after a lateral kick (studies/stability.py) at 50–120 km/h, bracketing the
-critical speed on that grid; a point of the curve grid whose speed hunts on tangent track is
+min, max. Every loading of the grid also gets a tangent-track stability map: the lowest of the
+critical speeds of the kick, the ramp-down and the irregular-stretch methods (studies/stability.py)
+bracketed on the grid 50–120 km/h; a point of the curve grid whose speed hunts on tangent track is
 not admissible (criterion `stability.hunting`). The findings of the paper are checked against
 these numbers by `findings(rows, stability)`.
 """
@@ -29,7 +29,7 @@ from flatwagon import Parameters
 
 from ..run.limits import LIMITS
 from .assessment import add_criterion, hunting_criterion
-from .stability import KMH, CriticalSpeed, critical_speed_on_grid
+from .stability import KMH, METHODS, CriticalSpeed, lowest_on_grid
 from .sweep import make_client, parse_sweep, run_sweep, write_table
 
 RADIUS, CANT = 600.0, 0.100
@@ -42,9 +42,10 @@ PARAMETERS = {"cargo.mass": 63000.0, "solver.step": 5e-4}
 FULL = {"speed_kmh": [50.0, 60.0, 70.0, 80.0, 90.0], "cargo.shift_x": [0.0, 0.77, 1.5],
         "cargo.shift_y": [-0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2]}
 QUICK = {"speed_kmh": [50.0, 90.0], "cargo.shift_x": [0.77], "cargo.shift_y": [-0.1, 0.1]}
-# tangent-track stability map: speeds (km/h) and simulated time per kick run (s)
-MAP_SPEEDS, MAP_DURATION = [50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0], 20.0
-QUICK_MAP_SPEEDS, QUICK_MAP_DURATION = [50.0, 90.0], 5.0
+# tangent-track stability map: speeds (km/h), simulated time per run on ideal track (s) and the
+# irregular stretch before it (m)
+MAP_SPEEDS, MAP_DURATION, MAP_DISTANCE = [50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0], 20.0, 500.0
+QUICK_MAP_SPEEDS, QUICK_MAP_DURATION, QUICK_MAP_DISTANCE = [50.0, 90.0], 5.0, 100.0
 
 
 def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, axes: dict | None = None):
@@ -67,20 +68,25 @@ def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, 
 
 # -- tangent-track stability map ------------------------------------------------------------------
 
-def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float) -> dict:
-    """Kick runs of the study's loaded wagon with the CoM at (shift_x, shift_y) (m) on tangent
-    track at the grid speeds (km/h), bisected (critical_speed_on_grid): the critical speed's
-    bracket (m/s) and every run."""
+def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float, distance: float = MAP_DISTANCE) -> dict:
+    """The study's loaded wagon with the CoM at (shift_x, shift_y) (m) on tangent track at the
+    grid speeds (km/h), by each method of the stability study (kick, ramp-down, `distance` (m)
+    of irregular stretch; critical_speed_on_grid) and the lowest of them: the critical speed's bracket (m/s),
+    each method's result and every run."""
     params = Parameters({**PARAMETERS, "cargo.shift_x": shift_x, "cargo.shift_y": shift_y})
-    cs = critical_speed_on_grid(params, [v * KMH for v in speeds_kmh], duration=duration)
+    name, cs, by_method = lowest_on_grid(params, [v * KMH for v in speeds_kmh], duration=duration,
+                                         distance=distance)
     return {"cargo.shift_x": shift_x, "cargo.shift_y": shift_y, "critical_speed": cs.speed,
-            "bracket": list(cs.bracket), "text": str(cs), "runs": [asdict(r) for r in cs.runs]}
+            "bracket": list(cs.bracket), "lift": cs.lift, "method": name, "text": str(cs),
+            "methods": {m: {"critical_speed": c.speed, "bracket": list(c.bracket), "lift": c.lift, "text": str(c)}
+                        for m, c in by_method.items()},
+            "runs": [{**asdict(r), "method": m} for m, c in by_method.items() for r in c.runs]}
 
 
-def stability_map(client, loadings, speeds_kmh, duration, progress=True) -> list[dict]:
+def stability_map(client, loadings, speeds_kmh, duration, distance=MAP_DISTANCE, progress=True) -> list[dict]:
     """map_point for every (A_x, A_y) of `loadings` on the dask client, in loading order."""
     from dask.distributed import as_completed
-    futures = {client.submit(map_point, ax, ay, list(speeds_kmh), duration, pure=False): i
+    futures = {client.submit(map_point, ax, ay, list(speeds_kmh), duration, distance, pure=False): i
                for i, (ax, ay) in enumerate(loadings)}
     bar = None
     if progress:
@@ -97,7 +103,7 @@ def stability_map(client, loadings, speeds_kmh, duration, progress=True) -> list
 
 
 def _bracket(entry) -> CriticalSpeed:
-    return CriticalSpeed(entry["critical_speed"], tuple(entry["bracket"]))
+    return CriticalSpeed(entry["critical_speed"], tuple(entry["bracket"]), lift=entry.get("lift"))
 
 
 def with_hunting(rows, smap) -> None:
@@ -217,7 +223,8 @@ def findings(rows, stability: list[dict] | None = None) -> list[dict]:
 def _instability_finding(ok, speeds, ax, stability) -> dict:
     """The paper's 'body yaw unstable and large at the top speed', in the curve (growth of the
     body-yaw fluctuation from the lowest to the top speed) and on tangent track (the loadings at
-    A_x = ax whose kick does not decay at the top speed, from the stability map)."""
+    A_x = ax whose motion does not decay at the top speed by the lowest of the methods, from the
+    stability map)."""
     top = speeds[-1]
     yaw_std = {v: float(np.mean([r["body.yaw.std"] for r in ok if r["speed_kmh"] == v])) for v in speeds}
     lo = yaw_std[speeds[0]]
@@ -237,13 +244,14 @@ def _instability_finding(ok, speeds, ax, stability) -> dict:
     values["tangent: hunting at %g km/h" % top] = f"{len(hunts)}/{len(entries)}"
     if crit:
         values["tangent: v_crit (km/h)"] = f"{min(crit) / KMH:.0f}–{max(crit) / KMH:.0f}"
-    measure += (f"; tangent track (stability map at A_x = {ax:g} m): loadings whose kick does not decay at "
-                f"{top:g} km/h, and the range of the critical speed (bracket midpoints)")
+    measure += (f"; tangent track (stability map at A_x = {ax:g} m): loadings whose motion does not decay at "
+                f"{top:g} km/h (lowest of kick, ramp-down, irregular stretch), and the range of the critical speed "
+                "(bracket midpoints)")
     tangent = len(hunts) == len(entries)
     verdict = ("agree" if curve and tangent else "partly (tangent track)" if hunts and not curve
                else "partly (curve)" if curve else "differ")
     above = [e for e in entries if e["critical_speed"] is None]
-    why += (f"; tangent track (docs/stability.md): the motion after a kick does not decay at {top:g} km/h for "
+    why += (f"; tangent track (docs/stability.md): the motion does not decay at {top:g} km/h for "
             f"{len(hunts)} of {len(entries)} lateral shifts at A_x = {ax:g} m"
             + (f", and decays at every speed of the map up to {max(e['bracket'][1] for e in above) / KMH:.0f} "
                f"km/h for {len(above)} of them (the dry friction damps it)" if above else ""))
@@ -285,13 +293,14 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     out.mkdir(parents=True, exist_ok=True)
     sweep = study_sweep(quick)
     loadings = [(ax, ay) for ax in sweep.axes["cargo.shift_x"] for ay in sweep.axes["cargo.shift_y"]]
-    speeds, duration = (QUICK_MAP_SPEEDS, QUICK_MAP_DURATION) if quick else (MAP_SPEEDS, MAP_DURATION)
+    speeds, duration, distance = ((QUICK_MAP_SPEEDS, QUICK_MAP_DURATION, QUICK_MAP_DISTANCE) if quick
+                                  else (MAP_SPEEDS, MAP_DURATION, MAP_DISTANCE))
     t0 = time.perf_counter()
     client, cluster = make_client(scheduler, workers)
     try:
         rows = run_sweep(sweep, fmu, out=out, client=client, progress=progress)
         t1 = time.perf_counter()
-        smap = stability_map(client, loadings, speeds, duration, progress=progress)
+        smap = stability_map(client, loadings, speeds, duration, distance, progress=progress)
     finally:
         client.close()
         if cluster is not None:
@@ -311,7 +320,8 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
         json.dump({"runs": len(rows), "failed": sum(r["status"] != "ok" for r in rows), "wall_time_s": wall,
                    "quick": quick, "radius_m": RADIUS, "cant_m": CANT, "axes": sweep.axes,
                    "criteria": "every criterion of docs/assessment.md, and stability.hunting from the stability map",
-                   "stability_map": {"speeds_kmh": speeds, "duration_s": duration, "loadings": smap},
+                   "stability_map": {"speeds_kmh": speeds, "duration_s": duration, "distance_m": distance,
+                                     "methods": list(METHODS), "loadings": smap},
                    "findings": found, "oscillation_mm_mrad": osc,
                    "admissible": [{k: r.get(k) for k in ("speed_kmh", "cargo.shift_x", "cargo.shift_y")}
                                   | {"admissible": admissible(r), "limiting": r.get("assess.limiting"),
