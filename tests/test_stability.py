@@ -215,7 +215,7 @@ def test_sensitivity_varies_each_parameter_by_its_factors_for_both_cases(tmp_pat
     """`flatwagon stability --sensitivity` (here one parameter, short runs): the base and each
     factor for the empty and the loaded centred wagon, each row's value the factor times the
     default, every case run by the one method asked, and the markdown table written."""
-    rows = st.sensitivity(parameters=("side_bearer.gap",), factors=(0.5, 2.0), method="ramp", workers=1,
+    rows = st.sensitivity(parameters=("side_bearer.gap",), factors=(0.5, 2.0), methods=("ramp",), workers=1,
                           v_min=100 * st.KMH, v_max=120 * st.KMH, step=20 * st.KMH, tol=20 * st.KMH,
                           duration=3.0)
     gap = Parameters()["side_bearer.gap"]

@@ -41,9 +41,10 @@ def add_parser(sub):
     p.add_argument("--tol", type=float, default=2.0, help="bisection tolerance, km/h (default %(default)s)")
     p.add_argument("--kick", type=float, default=5.0, help="lateral kick of the wheelsets, mm (default %(default)s)")
     p.add_argument("--duration", type=float, default=20.0, help="simulated time per run, s (default %(default)s)")
-    p.add_argument("--method", choices=METHODS + ("all",), default=None,
-                   help="kick, ramp-down from a limit cycle, irregular stretch then ideal track, or all "
-                        "(the lowest of them reported) (default kick; ramp with --sensitivity)")
+    p.add_argument("--method", metavar="M[,M...]", default=None,
+                   help="kick, ramp (down from a limit cycle), irregular (stretch then ideal track), a comma-separated "
+                        "list of them or all; the lowest of them reported (default kick; ramp,irregular with "
+                        "--sensitivity)")
     p.add_argument("--sensitivity", action="store_true",
                    help="instead of the grid: the empty and the loaded centred wagon with each estimated parameter "
                         "that moves the critical speed at x0.5 and x2 (sensitivity.md, sensitivity.json)")
@@ -64,9 +65,9 @@ def main(args) -> int:
     options = {"v_min": args.v_min * KMH, "v_max": args.v_max * KMH, "step": args.step * KMH,
                "tol": args.tol * KMH, "kick": args.kick * 1e-3, "duration": args.duration,
                "distance": args.distance}
+    methods = _methods(args.method or ("ramp,irregular" if args.sensitivity else "kick"))
     if args.sensitivity:
-        return _sensitivity(args, base, options)
-    methods = METHODS if args.method == "all" else (args.method or "kick",)
+        return _sensitivity(args, base, options, methods)
     t0 = time.time()
     rows = stability_study(case_list, workers=args.workers, methods=methods, **options)
     wall = time.time() - t0
@@ -80,22 +81,27 @@ def main(args) -> int:
     return 0
 
 
-def _sensitivity(args, base, options) -> int:
-    method = args.method or "ramp"
-    if method == "all":
-        raise ValueError("--sensitivity takes one --method (kick, ramp or irregular), not all")
+def _methods(text: str) -> tuple:
+    methods = METHODS if text == "all" else tuple(m.strip() for m in text.split(","))
+    bad = [m for m in methods if m not in METHODS]
+    if bad or not methods:
+        raise ValueError(f"--method = {text!r}: allowed {', '.join(METHODS)}, a comma-separated list of them, or all")
+    return methods
+
+
+def _sensitivity(args, base, options, methods) -> int:
     t0 = time.time()
-    rows = sensitivity(base, method=method, workers=args.workers, **options)
+    rows = sensitivity(base, methods=methods, workers=args.workers, **options)
     wall = time.time() - t0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     table = sensitivity_table(rows)
     (out / "sensitivity.md").write_text(
-        f"Critical speed by the {method} method, {options['v_min'] / KMH:g}-{options['v_max'] / KMH:g} km/h, "
+        f"Critical speed, the lowest of {' and '.join(methods)}, {options['v_min'] / KMH:g}-{options['v_max'] / KMH:g} km/h, "
         f"tolerance {options['tol'] / KMH:g} km/h, {options['duration']:g} s per speed "
         f"(`flatwagon stability --sensitivity`; {wall:.0f} s wall time, {args.workers} workers):\n\n" + table,
         encoding="utf-8")
-    (out / "sensitivity.json").write_text(json.dumps({"options": options, "method": method, "wall_time_s": wall,
+    (out / "sensitivity.json").write_text(json.dumps({"options": options, "methods": methods, "wall_time_s": wall,
                                                        "rows": rows}, indent=1))
     print(table + f"{sum(len(r['runs']) for r in rows)} runs, {wall:.0f} s wall time; wrote {out}")
     return 0

@@ -516,29 +516,39 @@ SENSITIVITY = ("central.preslip_stiffness_z", "central.preslip_stiffness_y", "ce
                "side_bearer.gap", "pedestal.clearance", "pedestal.friction_coefficient")
 
 
-def sensitivity(base: Parameters | None = None, parameters=SENSITIVITY, factors=(0.5, 2.0), method: str = "ramp",
-                workers: int | None = 2, **options) -> list[dict]:
-    """The critical speed of the empty and the loaded centred wagon by `method` (options as for
-    stability_study) on `base` and with each of `parameters` times each of `factors`: one row
-    per (parameter, factor, case), the base first (parameter None, factor 1)."""
+def sensitivity(base: Parameters | None = None, parameters=SENSITIVITY, factors=(0.5, 2.0),
+                methods=("ramp", "irregular"), workers: int | None = 2, **options) -> list[dict]:
+    """The critical speed of the empty and the loaded centred wagon, the lowest of `methods`
+    (options as for stability_study), on `base` and with each of `parameters` times each of
+    `factors`: one row per (parameter, factor, case), the base first (parameter None, factor 1).
+    The default pair: the ramp-down finds the fold of the bogie's hunting (below the kick's
+    value), the irregular stretch the empty body's lower mode, which neither kick nor ramp
+    starts (docs/stability.md)."""
     base = base or Parameters()
     variants = [(None, 1.0)] + [(name, f) for name in parameters for f in factors]
     tasks = []
     for name, f in variants:
         p = base if name is None else base.updated({name: f * base[name]})
         tasks += [(name, f, Case("empty", linear.empty(p))), (name, f, Case("loaded centred", p))]
-    rows = stability_study([c for _, _, c in tasks], workers, methods=(method,), with_linear=False, **options)
+    rows = stability_study([c for _, _, c in tasks], workers, methods=tuple(methods), with_linear=False, **options)
     return [{"parameter": name, "factor": f, "value": None if name is None else f * base[name], **r}
             for (name, f, _), r in zip(tasks, rows)]
 
 
 def sensitivity_table(rows) -> str:
     """The markdown table of sensitivity(): per parameter and factor the critical speed (km/h) of
-    the empty and the loaded centred wagon ("> v" where no hunting was found up to v)."""
+    the empty and the loaded centred wagon, the lowest of the methods (its method, and each
+    method's value), or "> v" when none found hunting up to v (a wheel lift noted)."""
+    def value(m):
+        return "—" if m["critical_speed"] is None else f"{m['critical_speed'] * 3.6:.1f}"
+
     def cell(r):
-        if r["critical_speed"] is not None:
-            return f"{r['critical_speed'] * 3.6:.1f}"
-        return next(iter(r["methods"].values()))["text"]
+        each = ", ".join(f"{name} {value(m)}" for name, m in r["methods"].items())
+        top = max(b for m in r["methods"].values() for b in m["bracket"] if b is not None)
+        head = (f"**{r['critical_speed'] * 3.6:.1f}**" if r["critical_speed"] is not None
+                else f"> {top * 3.6:.0f}")
+        lift = "" if r.get("lift") is None else f"; lift from {r['lift'] * 3.6:.1f}"
+        return f"{head} ({each}{lift})"
     by = {}
     for r in rows:
         by.setdefault((r["parameter"], r["factor"], r["value"]), {})[r["case"]] = cell(r)
