@@ -52,6 +52,32 @@ def test_verdict_table_counts_what_each_run_counts():
     assert limiting == [1, 3, 0, 4]
 
 
+def test_the_stability_case_counts_hunting_by_the_lowest_of_the_methods(monkeypatch):
+    """hunting(): the lowest of kick, ramp and irregular on the grid (1.1 V, 160 km/h), as the
+    stability case's stability.hunting, which relevant() counts next to EN 14363's instability:
+    with stand-ins whose kick and ramp decay everywhere and whose irregular stretch hunts at every
+    grid speed from 120 km/h, a 130 km/h case fails (hunting already at the grid's lowest speed:
+    utilisation inf) and a 99 km/h one passes with nothing to rank (every method decays over its
+    grid)."""
+    from flatwagon_harness.studies import stability as st
+    kmh = 1 / 3.6
+
+    def fake_grid(params, speeds, method, **options):
+        hunts = method == "irregular" and speeds[-1] > 150 * kmh and speeds[0] >= 120 * kmh
+        runs = [st.Run(v, "limit cycle" if hunts else "decays", 0.0, 0.0, 1.0) for v in speeds]
+        if hunts:
+            return st.CriticalSpeed(speeds[0], (None, speeds[0]), runs)
+        return st.CriticalSpeed(None, (speeds[0], speeds[-1]), runs)
+    monkeypatch.setattr(st, "critical_speed_on_grid", fake_grid)
+    plan = {"cargo.mass": 63000.0, "cargo.shift_x": 0.0, "cargo.shift_y": 0.0, "cargo.height": 2.3}
+    bad, ok = C.hunting(plan, 130.0), C.hunting(plan, 99.0)
+    assert bad["passed"] is False and math.isinf(bad["utilisation"])
+    assert ok["passed"] is True and ok["utilisation"] is None
+    row = {"case": "stability", "crit.stability.hunting.util": 1.0, "crit.en.instability.util": 0.1,
+           "crit.1520.ride_z.util": 0.9}
+    assert dict(C.relevant(row)) == {"stability.hunting": 1.0, "en.instability": 0.1}
+
+
 @pytest.fixture(scope="module")
 def client():
     from flatwagon_harness.studies.sweep import make_client
