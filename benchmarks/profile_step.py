@@ -80,7 +80,7 @@ def _time_kernels(n, q, v, inputs, slip, filt, fb, ib, sp, wb, ab, acc_rows, tau
         kn.check_state(q, v, ev, eh, dev, deh, mats)
     t[3] = _now()
     for _ in range(n):
-        kn.contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp)
+        kn.contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp, mats[32], mats[33])
     t[4] = _now()
     for _ in range(n):
         kn.output_vector(q, v, 0.0, c, ev, eh, dev, deh, slip, filt, mats, aux, out)

@@ -39,16 +39,17 @@ def test_saturated_creep_force_tends_to_coulomb():
     # longitudinally at half the running speed
     spin = 0.5 * P["speed"] / P["wheel.half_contact_spacing"]
     out = kn.wheel_contact(0.0, -N / kz, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, spin, 0.0,
-                           0.0, 0.0, 0.0, 0.0, 0.0, 1.0, MODEL.cp)
+                           0.0, 0.0, 0.0, 0.0, 0.0, 1.0, MODEL.cp, MODEL.contact_table, MODEL.contact_header)
     Nc, ex, ey, F = out[:4]
     assert Nc == pytest.approx(N)
     assert F * math.hypot(ex, ey) == pytest.approx(P["contact.friction"] * N, rel=2e-3)
 
 
-def free_wheelset_wavelength(speed):
+def free_wheelset_wavelength(speed, params=P, roll=None):
     """A free wheelset (no suspension, rigid rails, constant load) released at y = 1 mm:
-    the distance between upward zero crossings of its lateral motion (m)."""
-    m = WagonModel(P.replace(speed=speed))
+    the distance between upward zero crossings of its lateral motion (m); roll(y): its roll
+    (rad) at y (default none)."""
+    m = WagonModel(params.replace(speed=speed))
     load = 100e3
     mass, inertia = 1.0, 1.0  # nearly massless: the kinematic motion
     q = np.zeros(N)
@@ -59,11 +60,13 @@ def free_wheelset_wavelength(speed):
         y, psi, dy, dpsi = x
         qq, vv = q.copy(), np.zeros(N)
         qq[m.widx[0, 0]], qq[m.widx[0, 3]] = y, psi
+        if roll is not None:
+            qq[m.widx[0, 2]] = roll(y)
         vv[m.widx[0, 0]], vv[m.widx[0, 3]] = dy, dpsi
         Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr = kn.wheelset_contact(
-            qq, vv, zeros, zeros, zeros, zeros, zeros, m.widx, m.wyaw, m.cp, 0)[:8]
+            qq, vv, zeros, zeros, zeros, zeros, zeros, m.widx, m.wyaw, m.cp, 0, m.contact_table, m.contact_header)[:8]
         lateral = -Nl * drpl + Nr * drpr + Tyl + Tyr
-        yaw = -P["wheel.half_contact_spacing"] * (Txl - Txr)
+        yaw = -m.params["wheel.half_contact_spacing"] * (Txl - Txr)
         return [dy, dpsi, lateral / mass, yaw / inertia]
 
     T = 60.0 / speed
@@ -80,6 +83,26 @@ def test_free_wheelset_hunts_with_klingels_wavelength():
     """Klingel (1883): λ = 2π √(r b₂ / μ₀)."""
     klingel = 2 * math.pi * math.sqrt(P["wheel.radius"] * P["wheel.half_contact_spacing"] / P["wheel.conicity"])
     assert free_wheelset_wavelength(10.0) == pytest.approx(klingel, rel=0.01)
+
+
+def test_free_wheelset_on_a_profile_pair_hunts_with_its_equivalent_conicity():
+    """On the tables of the new 1520 mm wheel on R65 (contact.profile, Carter's creep), the
+    kinematic wavelength at 1 mm amplitude is Klingel's with the pair's equivalent conicity
+    (EN 15302 harmonic linearisation of the rigid wheelset's Δr(y), contact_geometry: the
+    roll solved, an independent computation) and its wheel radius and contact spacing, to 1 %;
+    the wheelset rolls as the rigid one does at its y (on the tables' roll axis)."""
+    from flatwagon.contact_geometry import PairGeometry, equivalent_conicity, wheelset_table
+    params = P.updated({"contact.profile": "gost_new_r65"})
+    m = WagonModel(params)
+    geom = PairGeometry("gost_new_r65")
+    y = np.linspace(-2e-3, 2e-3, 21)
+    rigid = wheelset_table(geom, y)
+    conicity = equivalent_conicity(y, rigid.d_radius, [1e-3], geom.taping, geom.r0, "harmonic")[0]
+    r, b = m.params["wheel.radius"], m.params["wheel.half_contact_spacing"]
+    assert conicity == pytest.approx(0.05, abs=0.01)
+    klingel = 2 * math.pi * math.sqrt(r * b / conicity)
+    wavelength = free_wheelset_wavelength(10.0, params, lambda x: float(np.interp(x, y, rigid.roll)))
+    assert wavelength == pytest.approx(klingel, rel=0.01)
 
 
 def test_nadal_limit_gives_unit_derailment_coefficient():

@@ -3,6 +3,7 @@ import copy
 import csv
 import json
 import math
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -117,6 +118,8 @@ def _bad(mutate):
     (lambda d: d.update(parameters={"cargo": {"mas": 6e4}}), "parameters.cargo.mas",
      ["no model parameter", "did you mean 'cargo.mass'"]),
     (lambda d: d.update(parameters={"cargo": {"mass": "heavy"}}), "parameters.cargo.mass", ["'heavy'", "number"]),
+    (lambda d: d.update(parameters={"contact": {"profile": "gost_old"}}), "parameters.contact.profile",
+     ["'gost_old'", "0 (paper)", "2 (gost_new_r65)"]),
     (lambda d: d["track"].update(irregularities={"spectrum": "FRA-9"}), "track.irregularities.spectrum",
      ["'FRA-9'", "FRA-1", "ORE-B176-low"]),
     (lambda d: d["track"].update(irregularities={"spectrum": "FRA-5", "file": "x.csv"}), "track.irregularities",
@@ -143,6 +146,15 @@ def test_bad_scenarios_name_key_value_and_what_is_allowed(mutate, key, words):
     assert text.startswith("scenario bad.toml: " + key)
     for w in words:
         assert w in text, (w, text)
+
+
+def test_a_profile_pair_by_name():
+    """contact.profile given by a pair's name is its number in the enumeration."""
+    path = REPO / "harness" / "scenarios" / "paper_curve.toml"
+    text = path.read_text().replace("[parameters.cargo]", '[parameters]\ncontact.profile = "gost_new_r65"\n'
+                                    "[parameters.cargo]")
+    sc = parse_scenario(tomllib.loads(text), "profile.toml", base_dir=path.parent)
+    assert sc.parameters["contact.profile"] == 2.0 and sc.overrides["contact.profile"] == 2.0
 
 
 def test_parameter_range_errors_come_from_the_model():

@@ -230,17 +230,17 @@ def _cuts(geom: PairGeometry, u, contacts):
     return cuts
 
 
-def _part_contacts(geom, u, rng, roll=0.0):
-    """The part's contacts over u (None: over no rail, or its highest point is its cut), the
-    wheel rolled by `roll` about the wheelset centre, which is shifted by u − r₀·roll so that
-    u stays the contact point's shift (as in the step's y_rel = y_k + rθ_k − y_p)."""
+def _part_contacts(geom, u, rng, roll=0.0, keep_edge=False):
+    """The part's contacts over u (None: over no rail, or, unless keep_edge, its highest point
+    is its cut), the wheel rolled by `roll` about the wheelset centre, which is shifted by
+    u − r₀·roll so that u stays the contact point's shift (as in the step's y_rel = y_k + rθ_k − y_p)."""
     out = []
     for x in u:
         try:
             c = geom.contact(x - geom.r0 * roll, roll, rng)
         except NoRail:
             c = None
-        out.append(None if c is None or c.at_edge else c)
+        out.append(None if c is None or (c.at_edge and not keep_edge) else c)
     return out
 
 
@@ -269,9 +269,13 @@ class WheelTable:
     """Per-wheel tables over u (uniform grid u0 + j du): arrays[k, q, j] for candidate k and
     quantity q in QUANTITIES (m, 1, m, m, m, 1/m, 1/m, 1/m); s_ranges: the candidates' wheel
     parts; lift is measured from the centred wheel's (u = 0) global contact. Where a
-    candidate is no contact (its part over no rail, or its part's highest point at the cut,
-    in the valley towards the neighbouring candidate) its lift is NO_CONTACT_LIFT and the
-    rest 0: an interpolation interval touching such a node is no contact."""
+    candidate is no contact (its part over no rail, or, unless the table keeps edges, its
+    part's highest point at the cut, in the valley towards the neighbouring candidate) its
+    lift is NO_CONTACT_LIFT and the rest 0: an interpolation interval touching such a node is
+    no contact. With edges kept (the step's tables) a part whose highest point is its cut
+    keeps that point's lift, tan γ (the rail's slope under it) and the rest: its lift, the
+    maximum over a closed part, is continuous in u and roll, so that a candidate still
+    pressing never vanishes from one node to the next (a jump of its load)."""
     u0: float
     du: float
     arrays: np.ndarray
@@ -290,22 +294,22 @@ class WheelTable:
         return q[np.argmax(self.arrays[:, 0], axis=0), np.arange(q.shape[1])]
 
 
-def wheel_table(geom: PairGeometry, u_max=0.02, du=1e-4, roll=0.0, s_ranges=None) -> WheelTable:
+def wheel_table(geom: PairGeometry, u_max=0.02, du=1e-4, roll=0.0, s_ranges=None, keep_edge=False) -> WheelTable:
     """The step's tables for u in [−u_max, u_max] at a roll ϑ of the wheel relative to the track
     (rad, the wheel's own side: ϑ = s·θ_k, left side up for the left wheel). The lift then
     excludes the rigid rotation's part b_t·ϑ (b_t the taping lines' half spacing: the step's
     −s b₂θ with b₂ = b_t), so that lift(u, 0) is the zero-roll table and lift(u, ϑ) − lift(u, 0)
     is what the profiles' relative rotation adds. s_ranges: the candidates' parts (default:
-    found at this roll)."""
+    found at this roll); keep_edge: see WheelTable."""
     n = int(round(2 * u_max / du)) + 1
     u = -u_max + du * np.arange(n)
     if s_ranges is None:
         ranges, contacts = _candidates(geom, u)
-        if roll != 0.0:
-            contacts = [_part_contacts(geom, u, r, roll) for r in ranges]
+        if roll != 0.0 or keep_edge:
+            contacts = [_part_contacts(geom, u, r, roll, keep_edge) for r in ranges]
     else:
         ranges = s_ranges
-        contacts = [_part_contacts(geom, u, r, roll) for r in ranges]
+        contacts = [_part_contacts(geom, u, r, roll, keep_edge) for r in ranges]
     h0 = geom.contact(0.0).lift - geom.taping * roll
     out = np.full((len(ranges), len(QUANTITIES), n), np.nan)
     for k, rng in enumerate(ranges):
@@ -326,10 +330,10 @@ def wheel_table(geom: PairGeometry, u_max=0.02, du=1e-4, roll=0.0, s_ranges=None
     return WheelTable(-u_max, du, out, ranges, roll)
 
 
-def wheel_tables(geom: PairGeometry, rolls, u_max=0.02, du=1e-4):
+def wheel_tables(geom: PairGeometry, rolls, u_max=0.02, du=1e-4, keep_edge=False):
     """wheel_table at each roll ϑ of `rolls` (rad), with the candidates' parts found at zero roll."""
-    ranges = wheel_table(geom, u_max, du).s_ranges
-    return [wheel_table(geom, u_max, du, float(r), ranges) for r in rolls]
+    ranges = _candidates(geom, -u_max + du * np.arange(int(round(2 * u_max / du)) + 1))[0]
+    return [wheel_table(geom, u_max, du, float(r), ranges, keep_edge) for r in rolls]
 
 
 @dataclass(frozen=True)

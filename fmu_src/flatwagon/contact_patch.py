@@ -11,8 +11,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk
 
 E_STEEL = 2.1e11   # Pa
 NU_STEEL = 0.28    # the Manchester benchmark's and CONTACT's value for wheel and rail steel
@@ -21,6 +19,8 @@ NU_STEEL = 0.28    # the Manchester benchmark's and CONTACT's value for wheel an
 def _curvature_ratio(e2):
     """B/A of an ellipse with a ≥ b, e² = 1 − (b/a)² (Johnson, Contact Mechanics, eq. 4.39):
     [(a/b)² E(e) − K(e)] / [K(e) − E(e)], with scipy's parameter m = e²."""
+    from scipy.special import ellipe, ellipk   # here: the model reads E_STEEL, NU_STEEL without scipy
+
     K, E = ellipk(e2), ellipe(e2)
     return (E / (1.0 - e2) - K) / (K - E)
 
@@ -40,6 +40,9 @@ def hertz_semi_axes(normal_force, A, B, youngs_modulus=E_STEEL, poisson=NU_STEEL
     if ratio - 1.0 < 1e-6:     # circular to 1e-7 (the elliptic branch loses digits there)
         c = (3.0 * normal_force / (4.0 * e_star * (A + B))) ** (1.0 / 3.0)
         return c, c
+    from scipy.optimize import brentq
+    from scipy.special import ellipe, ellipk
+
     e2 = brentq(lambda m: _curvature_ratio(m) - ratio, 1e-8, 1.0 - 1e-12, xtol=1e-15, rtol=1e-15)
     K, E = ellipk(e2), ellipe(e2)
     major = (3.0 * normal_force * (K - E) / (2.0 * math.pi * e2 * e_star * small)) ** (1.0 / 3.0)

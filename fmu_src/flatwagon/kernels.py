@@ -20,6 +20,9 @@ would bake them in). `mats` is the tuple of a model's arrays (model.WagonModel.m
                    outside it (4)
     ks, cl         per friction row the stiffness of a stop beyond ± its clearance (0: none)
                    and that clearance (stop_force)
+    table, header  the contact tables of a profile pair (contact_lookup; used when
+                   cp[CP_TABLE] = 1): the (K, 8, n_u, n_ϑ) array flattened in C order, and
+                   the header HDR_* (grids, geometry, the contact patch's tables)
 
 Dry friction has memory: `slip` (one value per friction row, m or rad) is the slip of each
 element, the part of its deformation not carried by its pre-slip stiffness.
@@ -54,7 +57,11 @@ CP_MU0, CP_DELTA, CP_ALPHA1, CP_B2, CP_R, CP_V, CP_KZ, CP_CZ, CP_FFR, CP_CREEP, 
 # seated centre-plate stiffness and radius, centre-plate load per bogie (2), and per bogie the
 # 8 curve-input coefficients of the relative roll (2 × 8)
 CP_SB_GAP, CP_SB_K, CP_SB_B, CP_CP_K, CP_CP_R, CP_CP_LOAD, CP_CP_ROLL_C = 12, 13, 14, 15, 16, 17, 19
-N_CP = 35
+# the wheel–rail contact from profile tables (after the 35 above): the profile kind (0 the
+# paper's formula `profile`, 1 the tables mats[32], mats[33]), the creep law (0 Carter / eq.
+# (29), 1 Hertz + Kalker + Polach: creep_secant) and the steel's shear modulus (Pa)
+CP_TABLE, CP_CREEP_LAW, CP_SHEAR = 35, 36, 37
+N_CP = 38
 ROLL_BODY, ROLL_BOLSTER = 3, 42   # topology.ROLL, topology.bolster_roll(0)
 
 STATUS_OK, STATUS_NONFINITE, STATUS_CLIMB, STATUS_BLOWUP, STATUS_LIFT = 0, 1, 2, 3, 4
@@ -110,53 +117,245 @@ def creep_coefficient(P, cp):
 
 
 @kernel
-def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp):
-    """Wheel–rail contact of one wheel (side s = +1 left, -1 right).
-
-    Returns N (vertical rail force on the wheel without the rail inertia, N), the creepages
-    ε_x (before the spin correction) and ε_y, the saturated creep coefficient F (N), Δr, dΔr/du
-    and d²Δr/du² (u = s·y_rel)."""
-    r, b2, v = cp[CP_R], cp[CP_B2], cp[CP_V]
-    y_rel = yk + r * th - yp - eh          # contact point relative to the rail (21)
-    dy_rel = dyk + r * dth - dyp            # material lateral velocity relative to the rail
-    u = s * y_rel
-    dr, drp, drpp = profile(u, cp)
-    w = ev + dr - zk - s * b2 * th          # rail deflection, downward (10)
-    dw = dev + drp * s * (dy_rel - deh) - dzk - s * b2 * dth
-    N = cp[CP_KZ] * w + cp[CP_CZ] * dw      # (31) without a_pz, which is in the mass matrix
-    P = N if N > 0.0 else 0.0
+def carter_secant(P, ex, ey, cp):
+    """The saturated creep coefficient F (N) of eqs. (27)-(29) at load P ≥ 0 (N) and creepages
+    ε_x, ε_y: T = −F ε, |T| → f_fr P."""
     f = creep_coefficient(P, cp)
-    ex = -s * b2 * (dps / v + kappa) - dr / r   # (22) with the curve term
-    ey = dy_rel / v - psw                        # (23) corrected
     F = 0.0
     if P > 0.0:
         h = f / (P * cp[CP_FFR])
         F = f / math.sqrt(1.0 + h * h * (ex * ex + ey * ey))   # (27)-(28)
-    return N, ex, ey, F, dr, drp, drpp
+    return F
+
+
+# header of the contact tables (mats[33]): the u grid (u0, du, n_u), the candidates K, the
+# roll grid (ϑ0, dϑ, n_ϑ), the pair (r0, taping-line half spacing b_t, gauge, back-to-back,
+# cant); then the contact patch's tables on uniform grids: Hertz's semi-axes
+# a, b = (α, β)(x)·(N/(A + B))^(1/3) over x = ln(B/A), Kalker's C11, C22 over x = ln(a/b)
+# (each: x0, dx, then N_PATCH values of each of the two)
+HDR_U0, HDR_DU, HDR_NU, HDR_K, HDR_TH0, HDR_DTH, HDR_NTH, HDR_R0, HDR_BT, HDR_GAUGE, HDR_B2B, HDR_CANT = range(12)
+N_PATCH = 161
+HDR_HERTZ = 12
+HDR_KALKER = HDR_HERTZ + 2 + 2 * N_PATCH
+HEADER_SIZE = HDR_KALKER + 2 + 2 * N_PATCH
+N_TABLE_Q = 8   # quantities per candidate (contact_geometry.QUANTITIES)
+NO_CONTACT = -0.5  # m: a tabulated lift below it marks "no contact" (the tables write −1 m)
 
 
 @kernel
-def wheelset_contact(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w):
+def contact_lookup(table, header, k, u, th):
+    """Candidate k's contact at the wheel's outward shift u (m) and roll ϑ (rad, own side):
+    (status, lift h (m), tan γ = ∂h/∂u, ∂²h/∂u² (1/m), Δr (m), ∂Δr/∂u, s_wheel (m), wheel and
+    rail lateral curvatures (1/m)). Lift and tan γ by cubic Hermite on (lift, tan_gamma) in u
+    (tan γ is exactly the slope of the interpolated lift: the normal force stays conservative),
+    the rest linear in u; everything linear in ϑ. Beyond the u grid linear extrapolation from
+    its end node; status 1 above u_max (the flange climbed past the table), 2 if candidate k is
+    no contact on the interval (a node's lift −1 m), else 0. A tuple rather than an output
+    array: no scratch to pass down through the contact functions."""
+    u0, du, nu = header[HDR_U0], header[HDR_DU], int(header[HDR_NU])
+    nth = int(header[HDR_NTH])
+    x = (u - u0) / du
+    status = 0
+    if x > nu - 1:
+        status = 1
+    j = min(max(int(math.floor(x)), 0), nu - 2)
+    t = x - j
+    y = (th - header[HDR_TH0]) / header[HDR_DTH]
+    m = min(max(int(math.floor(y)), 0), nth - 2)
+    wt = y - m
+    sq = nu * nth                       # stride of a quantity
+    base = k * N_TABLE_Q * sq + j * nth + m
+    h0a, h1a = table[base], table[base + nth]          # lift at (j, m), (j + 1, m)
+    h0b, h1b = table[base + 1], table[base + nth + 1]  # ... at m + 1
+    if h0a < NO_CONTACT or h1a < NO_CONTACT or h0b < NO_CONTACT or h1b < NO_CONTACT:
+        return 2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    g = base + sq
+    g0 = (1.0 - wt) * table[g] + wt * table[g + 1]
+    g1 = (1.0 - wt) * table[g + nth] + wt * table[g + nth + 1]
+    p0 = (1.0 - wt) * h0a + wt * h0b
+    p1 = (1.0 - wt) * h1a + wt * h1b
+    if t < 0.0:                          # below u0: straight on from node 0
+        lift, tg, d2 = p0 + g0 * t * du, g0, 0.0
+    elif t > 1.0:                        # above u_max: straight on from the last node
+        lift, tg, d2 = p1 + g1 * (t - 1.0) * du, g1, 0.0
+    else:
+        t2 = t * t
+        t3 = t2 * t
+        lift = ((2.0 * t3 - 3.0 * t2 + 1.0) * p0 + (t3 - 2.0 * t2 + t) * du * g0
+                + (3.0 * t2 - 2.0 * t3) * p1 + (t3 - t2) * du * g1)
+        tg = ((6.0 * t2 - 6.0 * t) * (p0 - p1) / du + (3.0 * t2 - 4.0 * t + 1.0) * g0
+              + (3.0 * t2 - 2.0 * t) * g1)
+        d2 = ((12.0 * t - 6.0) * (p0 - p1) / du + (6.0 * t - 4.0) * g0 + (6.0 * t - 2.0) * g1) / du
+    c = base + 2 * sq
+    ddr = ((1.0 - wt) * (table[c + nth] - table[c]) + wt * (table[c + nth + 1] - table[c + 1])) / du
+    return (status, lift, tg, d2, _bilinear(table, c, nth, t, wt), ddr, _bilinear(table, base + 3 * sq, nth, t, wt),
+            _bilinear(table, base + 5 * sq, nth, t, wt), _bilinear(table, base + 6 * sq, nth, t, wt))
+
+
+@kernel
+def _bilinear(table, c, nth, t, wt):
+    """Linear in u (weight t) and ϑ (weight wt) between the nodes at table[c] (j, m),
+    c + nth (j + 1, m), c + 1 (j, m + 1) and c + nth + 1."""
+    return ((1.0 - wt) * ((1.0 - t) * table[c] + t * table[c + nth])
+            + wt * ((1.0 - t) * table[c + 1] + t * table[c + nth + 1]))
+
+
+@kernel
+def _uniform(header, at, x):
+    """Linear interpolation at x (clamped to the grid) of the two N_PATCH-value tables that
+    follow header[at] = x0, header[at + 1] = dx."""
+    y = (x - header[at]) / header[at + 1]
+    y = min(max(y, 0.0), N_PATCH - 1.0)
+    j = min(int(y), N_PATCH - 2)
+    w = y - j
+    lo = at + 2 + j
+    return ((1.0 - w) * header[lo] + w * header[lo + 1],
+            (1.0 - w) * header[lo + N_PATCH] + w * header[lo + N_PATCH + 1])
+
+
+@kernel
+def creep_secant(P, ex, ey, radius, tan_g, curv_w, curv_r, cp, header):
+    """Polach's creep force law (Polach, VSD 33 Suppl., 1999/2000, without spin) on the Hertz
+    ellipse of the contact point, as a secant coefficient F (N): T = −F ε along the creepage.
+    Relative curvatures A = ½ cos γ/r (the wheel's rolling direction, Meusnier; the rail
+    straight) and B = ½(κ_wheel + κ_rail) (1/m), B held at or above A·e^x_min of the Hertz
+    table (a conformal point is no Hertz contact); semi-axes from the tabulated Hertz
+    solution, Kalker's C11, C22 at a/b; small creep F → G a b √((C11 ε_x)² + (C22 ε_y)²)/|ε|,
+    large creep F|ε| → μP."""
+    if P <= 0.0:
+        return 0.0
+    A = 0.5 / (radius * math.sqrt(1.0 + tan_g * tan_g))
+    B = max(0.5 * (curv_w + curv_r), A * math.exp(header[HDR_HERTZ]))
+    alpha, beta = _uniform(header, HDR_HERTZ, math.log(B / A))
+    scale = (P / (A + B)) ** (1.0 / 3.0)
+    a, b = alpha * scale, beta * scale
+    c11, c22 = _uniform(header, HDR_KALKER, math.log(a / b))
+    G = cp[CP_SHEAR]
+    s = math.sqrt(ex * ex + ey * ey)
+    if s == 0.0:
+        return G * a * b * 0.5 * (c11 + c22)
+    C = 0.375 * G / a * math.sqrt((c11 * ex) ** 2 + (c22 * ey) ** 2) / s
+    mu = cp[CP_FFR]
+    eps = 2.0 / 3.0 * C * math.pi * a * a * b * s / (P * mu)
+    return 2.0 * P * mu / (math.pi * s) * (eps / (1.0 + eps * eps) + math.atan(eps))
+
+
+@kernel
+def table_candidate(table, header, cp, k, u, th, w0, dw0, du, dth, s):
+    """Candidate k of a wheel on the tables: (status of contact_lookup, its penalty force
+    kz w + cz ẇ before clipping (N), lift, tan γ, ∂²h/∂u², Δr, ∂Δr/∂u, arm, curvatures).
+    w = w0 + h(u, ϑ) with w0 = η_v − z_k − s b₂θ_k, ẇ = dw0 + tan γ·du − s·arm·θ̇; arm =
+    b₂ + s_wheel − tan γ Δr is the lever of the vertical force about the wheelset centre that
+    makes the moment the contact point's (the lateral part acts at r₀ in the step; by the
+    envelope theorem arm = b₂ − ∂h/∂ϑ, the tables' roll axis: the force stays conservative)."""
+    st, lift, tg, d2, dr, ddr, sw, cw, cr = contact_lookup(table, header, k, u, th)
+    arm = cp[CP_B2] + sw - tg * dr
+    pen = cp[CP_KZ] * (w0 + lift) + cp[CP_CZ] * (dw0 + tg * du - s * arm * dth)
+    return st, pen, lift, tg, d2, dr, ddr, arm, cw, cr
+
+
+@kernel
+def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp, table, header):
+    """Wheel–rail contact of one wheel (side s = +1 left, -1 right).
+
+    Returns N (vertical rail force on the wheel without the rail inertia, N), the creepages
+    ε_x (before the spin correction) and ε_y, the saturated creep coefficient F (N), Δr, the
+    effective tan γ (the lateral normal force is −s N tan γ), ∂tan γ/∂u, and the vertical
+    force's arm about the wheelset centre (m); u = s·y_rel.
+
+    The paper's profile (cp[CP_TABLE] = 0): eq. (24), one bilateral contact at ±b₂. Tables:
+    every candidate k presses with its own penetration w_k, N_k = kz w_k + cz ẇ_k
+    (table_candidate) where w_k > 0 and N_k > 0, with its own creep coefficient F_k at its own
+    ε_x (its rolling radius); the principal candidate (highest lift) counts also when it does
+    not press, bilaterally as the paper's (10), so that a wheel's vertical stiffness never
+    vanishes and a lifting wheel is detected as today (check_state). The wheel's N, F are the
+    sums, tan γ and the arm N-weighted, Δr and ε_x F-weighted (F ε_x = Σ F_k ε_x,k)."""
+    r, b2, v = cp[CP_R], cp[CP_B2], cp[CP_V]
+    y_rel = yk + r * th - yp - eh          # contact point relative to the rail (21)
+    dy_rel = dyk + r * dth - dyp            # material lateral velocity relative to the rail
+    u = s * y_rel
+    ey = dy_rel / v - psw                        # (23) corrected
+    if cp[CP_TABLE] == 0.0:
+        dr, drp, drpp = profile(u, cp)
+        w = ev + dr - zk - s * b2 * th          # rail deflection, downward (10)
+        dw = dev + drp * s * (dy_rel - deh) - dzk - s * b2 * dth
+        N = cp[CP_KZ] * w + cp[CP_CZ] * dw      # (31) without a_pz, which is in the mass matrix
+        P = N if N > 0.0 else 0.0
+        ex = -s * b2 * (dps / v + kappa) - dr / r   # (22) with the curve term
+        return N, ex, ey, carter_secant(P, ex, ey, cp), dr, drp, drpp, b2
+    ex0 = -s * b2 * (dps / v + kappa)
+    w0 = ev - zk - s * b2 * th
+    du = s * (dy_rel - deh)
+    N, F, Fdr, Ntg, Nd2, Narm = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    top, top_in, top_pen, top_tg, top_d2, top_arm = NO_CONTACT, True, 0.0, 0.0, 0.0, 0.0
+    for k in range(int(header[HDR_K])):
+        st, pen, lift, tg, d2, dr, _, arm, cw, cr = table_candidate(table, header, cp, k, u, s * th, w0,
+                                                                    dev - dzk, du, dth, s)
+        if st == 2:
+            continue
+        pressing = w0 + lift > 0.0 and pen > 0.0
+        if lift > top:
+            top, top_in, top_pen, top_tg, top_d2, top_arm = lift, pressing, pen, tg, d2, arm
+        if not pressing:
+            continue
+        exk = ex0 - dr / r
+        if cp[CP_CREEP_LAW] == 0.0:
+            Fk = carter_secant(pen, exk, ey, cp)
+        else:
+            Fk = creep_secant(pen, exk, ey, r + dr, tg, cw, cr, cp, header)
+        N += pen
+        F += Fk
+        Fdr += Fk * dr
+        Ntg += pen * tg
+        Nd2 += pen * d2
+        Narm += pen * arm
+    if not top_in:     # the principal candidate holds the wheel on its rail bilaterally, as (10)
+        N += top_pen
+        Ntg += top_pen * top_tg
+        Nd2 += top_pen * top_d2
+        Narm += top_pen * top_arm
+    if N == 0.0:
+        return 0.0, ex0, ey, 0.0, 0.0, top_tg, top_d2, top_arm if top > NO_CONTACT else b2
+    dr = Fdr / F if F > 0.0 else 0.0
+    return N, ex0 - dr / r, ey, F, dr, Ntg / N, Nd2 / N, Narm / N
+
+
+@kernel
+def principal_candidate(table, header, u, th):
+    """The candidate with the highest lift at (u, ϑ) (the one that holds the wheel on its rail
+    bilaterally, wheel_contact), or −1 where none is a contact."""
+    best, top = -1, NO_CONTACT
+    for k in range(int(header[HDR_K])):
+        st, lift, _, _, _, _, _, _, _ = contact_lookup(table, header, k, u, th)
+        if st != 2 and lift > top:
+            best, top = k, lift
+    return best
+
+
+@kernel
+def wheelset_contact(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w, table, header):
     """Both wheels of wheelset w. The spin settles quasi-statically (no traction or braking
     torque): longitudinal creepages are measured from their F-weighted mean, so that
     T_x,left = −T_x,right = −F_eff (ε_x,left − ε_x,right), F_eff = F_l F_r/(F_l + F_r).
 
-    Returns per wheel (left, right) N, T_x, T_y, dΔr/du, d²Δr/du², F and F_eff."""
+    Returns per wheel (left, right) N, T_x, T_y, tan γ, ∂tan γ/∂u, F, then F_eff and the
+    vertical forces' arms (wheel_contact)."""
     iy, iz, it, ip = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 3]
     psw = q[ip]
     for m in range(c.shape[0]):
         psw += wyaw[w, m] * c[m]
     kappa = c[w]
     kl, kr = 2 * w, 2 * w + 1
-    Nl, exl, eyl, Fl, drl, drpl, drppl = wheel_contact(
+    Nl, exl, eyl, Fl, drl, drpl, drppl, arml = wheel_contact(
         q[iy], q[iz], q[it], psw, q[widx[w, 4]], v[iy], v[iz], v[it], v[ip], v[widx[w, 4]],
-        kappa, ev[kl], eh[kl], dev[kl], deh[kl], 1.0, cp)
-    Nr, exr, eyr, Fr, drr, drpr, drppr = wheel_contact(
+        kappa, ev[kl], eh[kl], dev[kl], deh[kl], 1.0, cp, table, header)
+    Nr, exr, eyr, Fr, drr, drpr, drppr, armr = wheel_contact(
         q[iy], q[iz], q[it], psw, q[widx[w, 5]], v[iy], v[iz], v[it], v[ip], v[widx[w, 5]],
-        kappa, ev[kr], eh[kr], dev[kr], deh[kr], -1.0, cp)
+        kappa, ev[kr], eh[kr], dev[kr], deh[kr], -1.0, cp, table, header)
     Feff = Fl * Fr / (Fl + Fr) if Fl + Fr > 0.0 else 0.0
     Txl = -Feff * (exl - exr)
-    return Nl, Nr, Txl, -Txl, -Fl * eyl, -Fr * eyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff
+    return (Nl, Nr, Txl, -Txl, -Fl * eyl, -Fr * eyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff,
+            arml, armr)
 
 
 @kernel
@@ -359,39 +558,49 @@ def contact_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels):
     """Adds the wheel–rail contact forces to `out`; per wheel k = 2w + j into wheels[k]: the
     vertical force N without the rail inertia, the lateral force Y of the rail on the wheel
     (creep plus the lateral part of the normal force, + left) and T_x (N)."""
-    widx, wyaw, cp = mats[17], mats[18], mats[19]
+    widx, wyaw, cp, table, header = mats[17], mats[18], mats[19], mats[32], mats[33]
     r, b2 = cp[CP_R], cp[CP_B2]
     for w in range(4):
-        Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, _, _, _, _, _ = wheelset_contact(
-            q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w)
+        Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, _, _, _, _, _, arml, armr = wheelset_contact(
+            q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w, table, header)
         iy, iz, it, ip = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 3]
-        for j, s, N, Ty, drp, T in ((0, 1.0, Nl, Tyl, drpl, Txl), (1, -1.0, Nr, Tyr, drpr, Txr)):
+        for j, s, N, Ty, drp, T, arm in ((0, 1.0, Nl, Tyl, drpl, Txl, arml), (1, -1.0, Nr, Tyr, drpr, Txr, armr)):
             lat = -N * s * drp + Ty     # lateral force of the rail on the wheel
             out[iy] += lat
             out[iz] += N
-            out[it] += r * lat + N * s * b2
+            out[it] += r * lat + N * s * arm
             out[widx[w, 4 + j]] -= lat
             wheels[2 * w + j, 0], wheels[2 * w + j, 1], wheels[2 * w + j, 2] = N, lat, T
         out[ip] -= b2 * (Txl - Txr)      # yaw moment of the longitudinal creep forces
 
 
 @kernel
-def contact_tangent(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, Kc, Cc, tmp):
+def contact_tangent(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, Kc, Cc, tmp, table, header):
     """Per wheelset the 6×6 blocks (on y_k, z_k, θ_k, ψ_i, y_p,l, y_p,r) of −∂f/∂q and −∂f/∂v of
     the contact forces, with the creep coefficients frozen (enough for a W-method); tmp:
-    scratch of 18."""
+    scratch of 18. On the tables, each pressing candidate adds its own normal stiffness
+    (its penetration's gradient with its own tan γ and arm)."""
     r, b2, vv = cp[CP_R], cp[CP_B2], cp[CP_V]
     kz, cz = cp[CP_KZ], cp[CP_CZ]
     av, gw, dex = tmp[0:6], tmp[6:12], tmp[12:18]   # dex: ∂(ε_x,left − ε_x,right)/∂q
+    tables = cp[CP_TABLE] != 0.0
     for w in range(4):
-        Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff = wheelset_contact(
-            q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w)
+        Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff, _, _ = wheelset_contact(
+            q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w, table, header)
         Kc[w, :, :] = 0.0
         Cc[w, :, :] = 0.0
         dex[:] = 0.0
         for s, N, drp, drpp, F, jr in ((1.0, Nl, drpl, drppl, Fl, 4), (-1.0, Nr, drpr, drppr, Fr, 5)):
             av[:] = 0.0
             av[0], av[2], av[jr] = 1.0, r, -1.0          # ∂y_rel/∂q
+            if tables:
+                normal_tangent_tables(q, v, ev, eh, dev, deh, widx, cp, table, header, w, s, jr, Kc, Cc, av, gw,
+                                      dex)
+                for a in range(6):
+                    for b in range(6):
+                        Cc[w, a, b] += F / vv * av[a] * av[b]
+                    Kc[w, a, 3] -= F * av[a]
+                continue
             for m in range(6):
                 gw[m] = s * drp * av[m]                    # ∂w/∂q
                 dex[m] -= drp / r * av[m]
@@ -408,13 +617,44 @@ def contact_tangent(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, Kc, Cc, tmp):
         Cc[w, 3, 3] += 4.0 * b2 * b2 * Feff / vv
 
 
+@kernel
+def normal_tangent_tables(q, v, ev, eh, dev, deh, widx, cp, table, header, w, s, jr, Kc, Cc, av, gw, dex):
+    """contact_tangent's normal-force part of one wheel (side s, rail coordinate jr) on the
+    tables: Σ over the pressing candidates and the principal one of kz ∇w_k ∇w_kᵀ + N_k ∂²h_k/∂u² ∇u ∇uᵀ (and cz for
+    Cc), ∇w_k = s tan γ_k ∇y_rel − ∇z − s arm_k ∇θ; the rolling radius's part of ε_x through
+    ∂Δr_k/∂u, F-weighting left out (the W-method takes any matrix)."""
+    r, b2, kz, cz = cp[CP_R], cp[CP_B2], cp[CP_KZ], cp[CP_CZ]
+    iy, iz, it = widx[w, 0], widx[w, 1], widx[w, 2]
+    j = 2 * w + (0 if s > 0.0 else 1)
+    ir = widx[w, jr]
+    u = s * (q[iy] + r * q[it] - q[ir] - eh[j])
+    du = s * (v[iy] + r * v[it] - v[ir] - deh[j])
+    w0 = ev[j] - q[iz] - s * b2 * q[it]
+    top = principal_candidate(table, header, u, s * q[it])
+    for k in range(int(header[HDR_K])):
+        st, pen, lift, tg, d2, dr, ddr, arm, _, _ = table_candidate(table, header, cp, k, u, s * q[it], w0,
+                                                                    dev[j] - v[iz], du, v[it], s)
+        if st == 2 or (k != top and (w0 + lift <= 0.0 or pen <= 0.0)):
+            continue
+        for m in range(6):
+            gw[m] = s * tg * av[m]
+            dex[m] -= ddr / r * av[m]   # ∂(ε_x,l − ε_x,r): s² = 1
+        gw[1] -= 1.0
+        gw[2] -= s * arm
+        for a in range(6):
+            for b in range(6):
+                Kc[w, a, b] += kz * gw[a] * gw[b] + pen * d2 * av[a] * av[b]
+                Cc[w, a, b] += cz * gw[a] * gw[b]
+
+
 @njit(cache=True)
 def tangent_dense(q, v, c, ev, eh, dev, deh, mats, Kt, Ct):
     """Dense Kt and Ct of the stepper's iteration matrix (tests): −∂f/∂q, −∂f/∂v with the
     friction elements stuck."""
     Kc = np.zeros((4, 6, 6))
     Cc = np.zeros((4, 6, 6))
-    contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, np.empty(18))
+    contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, np.empty(18), mats[32],
+                    mats[33])
     assemble(0.0, 1.0, mats, Kc, Cc, Kt, False)
     assemble(1.0, 0.0, mats, Kc, Cc, Ct, False)
     cp = mats[19]
@@ -560,6 +800,11 @@ def check_state(q, v, ev, eh, dev, deh, mats):
         s = 1.0 - 2.0 * j
         iy, iz, it, ir = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 4 + j]
         u = s * (q[iy] + r * q[it] - q[ir] - eh[k])
+        if cp[CP_TABLE] != 0.0:
+            status = table_state(q, v, ev, dev, deh, mats, k, u)
+            if status != STATUS_OK:
+                return status, k
+            continue
         dr, drp, drpp = profile(u, cp)
         if u > cp[CP_DELTA]:
             e = u - cp[CP_DELTA]
@@ -570,6 +815,26 @@ def check_state(q, v, ev, eh, dev, deh, mats):
         if cp[CP_KZ] * w_def + cp[CP_CZ] * dw < 0.0:
             return STATUS_LIFT, k
     return STATUS_OK, 0
+
+
+@kernel
+def table_state(q, v, ev, dev, deh, mats, k, u):
+    """check_state of wheel k on the tables (u its outward shift): STATUS_CLIMB beyond the
+    table's u_max (the flange contact has moved past the tabulated flange), STATUS_LIFT when
+    the principal candidate pulls (kz w + cz ẇ < 0: the constraint (10) fails), else OK."""
+    widx, cp, table, header = mats[17], mats[19], mats[32], mats[33]
+    w, s = k // 2, 1.0 - 2.0 * (k % 2)
+    iy, iz, it, ir = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 4 + k % 2]
+    if u > header[HDR_U0] + (header[HDR_NU] - 1.0) * header[HDR_DU]:
+        return STATUS_CLIMB
+    w0 = ev[k] - q[iz] - s * cp[CP_B2] * q[it]
+    du = s * (v[iy] + cp[CP_R] * v[it] - v[ir] - deh[k])
+    top = principal_candidate(table, header, u, s * q[it])
+    if top < 0:
+        return STATUS_LIFT
+    _, pen, _, _, _, _, _, _, _, _ = table_candidate(table, header, cp, top, u, s * q[it], w0, dev[k] - v[iz], du,
+                                                     v[it], s)
+    return STATUS_LIFT if pen < 0.0 else STATUS_OK
 
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
@@ -654,7 +919,8 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
             info[0] += 1
         if renew:
             gt = g * tau
-            contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp)
+            contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp, mats[32],
+                            mats[33])
             assemble(gt, gt * gt, mats, Kc, Cc, S, True)
             lu_factor(S, order, nb_ptr, nb_idx)
             info[0] = 1
@@ -898,7 +1164,7 @@ def advance_with_outputs(q, v, t, t_end, h, reuse, inputs, slip, filt, mats, wor
 # points take a few flat buffers and build the same tuples (views) inside.
 F1, F2, I1, I2 = 0, 1, 2, 3
 MAT_KINDS = (I1, I1, F1, I1, I1, F1, I1, I1, F1, F1, F2, I1, I1, F1, F2, F1, F1, I2, F2, F1, I1, I1, I1,
-             I1, I1, F1, F2, F1, F1, F2, F1, F1)
+             I1, I1, F1, F2, F1, F1, F2, F1, F1, F1, F1)
 
 
 @njit(cache=True, inline='always')
@@ -920,7 +1186,7 @@ def unpack_mats(fb, ib, sp):
             _view(fb, sp, 15), _view(fb, sp, 16), _view2(ib, sp, 17), _view2(fb, sp, 18), _view(fb, sp, 19),
             _view(ib, sp, 20), _view(ib, sp, 21), _view(ib, sp, 22), _view(ib, sp, 23), _view(ib, sp, 24),
             _view(fb, sp, 25), _view2(fb, sp, 26), _view(fb, sp, 27), _view(fb, sp, 28), _view2(fb, sp, 29),
-            _view(fb, sp, 30), _view(fb, sp, 31))
+            _view(fb, sp, 30), _view(fb, sp, 31), _view(fb, sp, 32), _view(fb, sp, 33))
 
 
 N_Q = 48  # the most coordinates a model has (topology.N_THREE_PIECE); a model has n ≤ N_Q

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from . import kernels as kn
+from .contact_tables import E_STEEL, NU_STEEL, pair_parameters, profile_name, step_arrays
 from .parameters import Parameters
 from .topology import (N_THREE_PIECE, NC, SIDES, X, Y, Z, ROLL, YAW, PITCH, Layout, bogie_yaw, bolster_roll, frame_pitch,
                        frame_z, rail_y, tilt_terms, wheelset_roll, wheelset_y, wheelset_yaw, wheelset_z)
@@ -90,7 +91,8 @@ class WagonModel:
     knows nothing of FMI."""
 
     def __init__(self, params: Parameters | None = None):
-        self.params = p = params if params is not None else Parameters()
+        # with a profile pair, its wheel radius and contact spacing (contact_tables)
+        self.params = p = pair_parameters(params if params is not None else Parameters())
         self.layout = lay = Layout(p)
         self.n = lay.n      # coordinates: 44, or 48 with the three-piece bogie's wheelset yaws
         self.speed = v = p["speed"]
@@ -170,6 +172,10 @@ class WagonModel:
         cp[kn.CP_CREEP] = p["contact.creep_scale"]
         cp[kn.CP_APZ] = p["track.inertia_z"]
         cp[kn.CP_CLIMB] = p["wheel.flange_height"]
+        cp[kn.CP_TABLE] = 0.0 if profile_name(p) == "paper" else 1.0
+        cp[kn.CP_CREEP_LAW] = p["contact.creep_law"]
+        cp[kn.CP_SHEAR] = E_STEEL / (2.0 * (1.0 + NU_STEEL))
+        self.contact_table, self.contact_header = step_arrays(p)
         cp[kn.CP_SB_GAP] = p["side_bearer.gap"]
         cp[kn.CP_SB_K] = p["side_bearer.stiffness"]
         cp[kn.CP_SB_B] = p["side_bearer.half_spacing"]
@@ -250,7 +256,7 @@ class WagonModel:
         self.mats = (*_csr(self.M), *_csr(self.K), *_csr(self.C), self.f0, np.ascontiguousarray(self.Pc),
                      *_csr(self.Bd), self.Ed, self.Fd, self.kd, self.widx, self.wyaw, self.cp,
                      *self.elimination_pattern(), *_csr(self.Ld), self.Lc, self.fc, self.L0, self.Lb,
-                     self.stop_d, self.clearance_d)
+                     self.stop_d, self.clearance_d, self.contact_table, self.contact_header)
         self.packed = _pack_buffers(self.mats)
 
     def elimination_pattern(self):

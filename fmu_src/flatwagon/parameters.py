@@ -12,9 +12,15 @@ element or rail under one wheel, as in docs/model.md.
 """
 from __future__ import annotations
 
+import numbers
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
+
+# contact.profile's values: the paper's formula, then profiles.PAIRS in its order (contact_tables
+# checks the two agree; this module stays free of the profiles for the track FMUs, which ship
+# it alone)
+PROFILES = ("paper", "s1002_uic60", "gost_new_r65", "gost_hollow2_r65", "gost_hollow4_r65")
 
 
 class ParameterError(ValueError):
@@ -33,11 +39,20 @@ class Parameter:
     minimum: float
     maximum: float
     description: str
+    choices: tuple = ()   # an enumeration: its values' names, value k the k-th (names accepted)
 
     def range_text(self) -> str:
+        if self.choices:
+            return "one of " + ", ".join(f"{k} ({name})" for k, name in enumerate(self.choices))
         return f"[{self.minimum:g}, {self.maximum:g}] {self.unit}".rstrip()
 
     def check(self, value) -> float:
+        if self.choices:
+            if isinstance(value, str) and value in self.choices:
+                return float(self.choices.index(value))
+            if isinstance(value, numbers.Real) and not isinstance(value, bool) and float(value) in range(len(self.choices)):
+                return float(value)
+            raise ParameterError(f"{self.name} = {value!r} is not {self.range_text()} ({self.description})")
         try:
             x = float(value)
         except (TypeError, ValueError):
@@ -49,8 +64,8 @@ class Parameter:
         return x
 
 
-def _p(name, symbol, unit, default, tag, lo, hi, description):
-    return Parameter(name, symbol, unit, float(default), tag, float(lo), float(hi), description)
+def _p(name, symbol, unit, default, tag, lo, hi, description, choices=()):
+    return Parameter(name, symbol, unit, float(default), tag, float(lo), float(hi), description, tuple(choices))
 
 
 TABLE: tuple[Parameter, ...] = (
@@ -213,6 +228,12 @@ TABLE: tuple[Parameter, ...] = (
     _p("contact.friction", "f_fr", "1", 0.25, "E", 1e-2, 1, "wheel-rail friction coefficient"),
     _p("contact.creep_scale", "", "1", 1.0, "N", 1e-2, 2,
        "multiplier on the creep coefficient of eq. (29) (1 = the paper's formula)"),
+    _p("contact.profile", "", "1", 0, "N", 0, len(PROFILES) - 1,
+       "wheel/rail profile pair: 0 the paper's formula (eq. 24, wheel.conicity ...), else a shipped pair's "
+       "contact tables (wheel.radius and wheel.half_contact_spacing then the pair's)", PROFILES),
+    _p("contact.creep_law", "", "1", 0, "N", 0, 1,
+       "creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation "
+       "(needs a profile pair)", ("carter", "polach")),
     # track, eqs. (31)-(32)
     _p("track.stiffness_z", "k_z", "N/m", 70e6, "D", 1e6, 1e9, "vertical track stiffness per rail under one wheel"),
     _p("track.stiffness_y", "k_y", "N/m", 30e6, "E", 1e6, 1e9, "lateral track stiffness per rail under one wheel"),

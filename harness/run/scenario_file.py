@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from flatwagon import TABLE, ParameterError, Parameters
-from flatwagon.parameters import flatten
+from flatwagon.parameters import BY_NAME, flatten
 from flatwagon.track import (DEFAULT_WAVELENGTHS, ETA_LIMIT, SPECTRA, Irregularities, LayoutError,
                              MeasuredIrregularities, MeasuredTrackError, Track, TrackLayout, get_spectrum)
 
@@ -139,8 +139,14 @@ def _parameters(raw, check: _Checker) -> dict[str, float]:
             check.fail(key, v, f"no model parameter {name!r}"
                        + (f"; did you mean {', '.join(repr(h) for h in hint)}?" if hint else "")
                        + " Allowed: the names of flatwagon.TABLE (docs/scenarios.md lists them)")
+        choices = BY_NAME[name].choices
+        if isinstance(v, str) and choices:    # an enumeration by the name of its value
+            if v not in choices:
+                check.fail(key, v, f"must be {BY_NAME[name].range_text()}", ScenarioParameterError)
+            v = choices.index(v)
         if isinstance(v, bool) or not isinstance(v, (int, float)):
-            check.fail(key, v, "must be a number (SI units, see flatwagon.TABLE)")
+            check.fail(key, v, "must be a number (SI units, see flatwagon.TABLE)"
+                       + (f" or a name: {', '.join(choices)}" if choices else ""))
         values[name] = float(v)
     return values
 
