@@ -15,8 +15,9 @@ chunk of each counts):
 Prints µs per step of each loop for both trees, their ratio (this tree / other) and the
 real-time factors.
 
-Run: python benchmarks/ab_step.py OTHER_TREE [--steps N] [--chunks K]
-(default 6000 steps in 20 chunks; OTHER_TREE is a checkout's root directory).
+Run: python benchmarks/ab_step.py OTHER_TREE [--steps N] [--chunks K] [--profile NAME]
+(default 6000 steps in 20 chunks; OTHER_TREE is a checkout's root directory; --profile runs
+this tree's model on that contact.profile, the other tree's on its defaults).
 """
 from __future__ import annotations
 
@@ -37,8 +38,9 @@ from perfdoc import take_option  # noqa: E402
 COMM_STEP = bench_fmu.COMM_STEP
 
 
-def loops(package: str, rows: np.ndarray):
-    """(compiled, native): functions run(n) -> µs per step, each going on where it stopped."""
+def loops(package: str, rows: np.ndarray, profile=None):
+    """(compiled, native): functions run(n) -> µs per step, each going on where it stopped;
+    `profile` a contact.profile of the model (default: the default parameters)."""
     fw = importlib.import_module(package)
     kn = importlib.import_module(package + ".kernels")
     simulator = importlib.import_module(package + ".simulator")
@@ -55,7 +57,8 @@ def loops(package: str, rows: np.ndarray):
         return t
 
     def new_sim():
-        return simulator.Simulator(fw.Parameters(), fw.TrackInput(values=np.concatenate([rows[0], np.zeros(16)])))
+        params = fw.Parameters() if profile is None else fw.Parameters({"contact.profile": profile})
+        return simulator.Simulator(params, fw.TrackInput(values=np.concatenate([rows[0], np.zeros(16)])))
 
     own, sim = new_sim(), new_sim()
     state = (own.q.copy(), own.v.copy(), own.slip.copy(), own.filters.copy(), own.inputs.copy())
@@ -80,15 +83,20 @@ def loops(package: str, rows: np.ndarray):
         at["native"][0] = k0 + n
         return (time.perf_counter() - t0) / n * 1e6
 
+    def final():
+        """The compiled loop's and the native loop's states and outputs where they are now."""
+        return np.concatenate([state[0], state[1], model[-1], sim.q, sim.v, sim.output_vector()])
+
     compiled(5)                 # compiled (or loaded) before timing
     native(5)
-    return compiled, native
+    return compiled, native, final
 
 
 def main(argv):
     argv = list(argv)
     steps = take_option(argv, "--steps", 6000, int)
     chunks = take_option(argv, "--chunks", 20, int)
+    profile = take_option(argv, "--profile", None, str)
     if len(argv) != 1 or not (Path(argv[0]) / "fmu_src" / "flatwagon" / "kernels.py").is_file():
         raise SystemExit("usage: python benchmarks/ab_step.py OTHER_TREE [--steps N] [--chunks K] "
                          "(OTHER_TREE: a checkout with fmu_src/flatwagon)")
@@ -98,15 +106,16 @@ def main(argv):
         shutil.copytree(other / "fmu_src" / "flatwagon", Path(tmp) / "flatwagon_other",
                         ignore=shutil.ignore_patterns("__pycache__"))
         sys.path.insert(0, tmp)
-        trees = {"this tree": loops("flatwagon", rows), f"other ({other})": loops("flatwagon_other", rows)}
+        trees = {"this tree": loops("flatwagon", rows, profile), f"other ({other})": loops("flatwagon_other", rows)}
         chunk = steps // chunks
         best = {(tree, j): np.inf for tree in trees for j in range(2)}
         for _ in range(chunks):
             for tree, fns in trees.items():
-                for j, run in enumerate(fns):
+                for j, run in enumerate(fns[:2]):
                     best[tree, j] = min(best[tree, j], run(chunk))
     mine, theirs = trees
-    print(f"{steps} steps of {COMM_STEP * 1e3:g} ms in {chunks} interleaved chunks (the best chunk counts)")
+    print(f"{steps} steps of {COMM_STEP * 1e3:g} ms in {chunks} interleaved chunks (the best chunk counts)"
+          + (f"; this tree on contact.profile = {profile}, the other on its defaults" if profile else ""))
     print()
     print("| loop | this tree µs/step | other µs/step | this / other | real-time factors |")
     print("|---|---|---|---|---|")
@@ -114,6 +123,9 @@ def main(argv):
         a, b = best[mine, j], best[theirs, j]
         print(f"| {name} | {a:.2f} | {b:.2f} | {a / b:.3f} | {1e3 * COMM_STEP * 1e3 / a:.1f} against "
               f"{1e3 * COMM_STEP * 1e3 / b:.1f} |")
+    a, b = (fns[2]() for fns in trees.values())
+    print(f"\nstates and outputs after the same steps: {'bit for bit equal' if np.array_equal(a, b) else 'differ'}"
+          f" (largest difference {np.max(np.abs(a - b)):.3g})")
 
 
 if __name__ == "__main__":

@@ -88,3 +88,19 @@ def test_limits_file_reaches_every_run_and_the_chart_is_written(fmu, client, tmp
     assert any(f.startswith("1520.ride_z (tangent") for f in res["failed"])
     assert "limits overridden by the user: ride_index = 0.5" in C.format_result(res)
     assert (tmp_path / "verdict.png").stat().st_size > 10_000 and (tmp_path / "check_loading.json").is_file()
+
+
+def test_profile_reaches_every_run_and_a_bad_one_is_refused_before_any(capsys):
+    """--profile NAME: every case's scenario runs on that contact.profile; a name that is none
+    is refused, naming the allowed ones, before a run (no FMU needed)."""
+    from flatwagon_harness.cli import main
+    from flatwagon_harness.run.scenario_file import parse_scenario
+    plan = {"cargo.mass": 63000.0, "cargo.shift_x": 0.0, "cargo.shift_y": 0.0, "cargo.height": 2.3,
+            "contact.profile": "gost_hollow2_r65"}
+    for case in C.programme(90.0, True):
+        sc = parse_scenario(C.scenario_dict(case, plan, True), "case")
+        assert sc.parameters["contact.profile"] == 3.0
+    assert "gost_hollow2_r65" in C.default_folder(plan, 90.0, True)
+    assert main(["check-loading", "--mass", "63000", "--shift-x", "0", "--shift-y", "0", "--height", "2.3",
+                 "--profile", "hollow"]) == 2
+    assert "contact.profile = 'hollow' is not one of 0 (paper)" in capsys.readouterr().err

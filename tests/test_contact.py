@@ -39,7 +39,7 @@ def test_saturated_creep_force_tends_to_coulomb():
     # longitudinally at half the running speed
     spin = 0.5 * P["speed"] / P["wheel.half_contact_spacing"]
     out = kn.wheel_contact(0.0, -N / kz, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, spin, 0.0,
-                           0.0, 0.0, 0.0, 0.0, 0.0, 1.0, MODEL.cp, MODEL.contact_table, MODEL.contact_header)
+                           0.0, 0.0, 0.0, 0.0, 0.0, 1.0, MODEL.cp)
     Nc, ex, ey, F = out[:4]
     assert Nc == pytest.approx(N)
     assert F * math.hypot(ex, ey) == pytest.approx(P["contact.friction"] * N, rel=2e-3)

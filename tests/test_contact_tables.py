@@ -75,7 +75,7 @@ def test_lookup_between_the_nodes_against_the_geometry(pair):
     rng = np.random.default_rng(3)
     for u, th in zip(rng.uniform(-0.01, 0.012, 25), rng.uniform(-0.012, 0.012, 25)):
         lifts = sorted(kn.contact_lookup(table, header, k, u, th)[1] for k in range(int(header[kn.HDR_K])))
-        k = kn.principal_candidate(table, header, u, th)
+        k = kn.principal_candidate(table, header, kn.table_position(header, u, th))
         st, lift, tg, *_ = kn.contact_lookup(table, header, k, u, th)
         c = geom.contact(u - geom.r0 * th, th)
         assert st == 0
@@ -103,16 +103,16 @@ def _pressed_wheel(model, load, creep_x=0.0, creep_y=0.0, u=0.0):
     """wheel_contact of a left wheel at the outward shift u pressed with `load` (N) by its
     penetration alone, sliding with the creepages given (through the yaw rate and yaw)."""
     cp, table, header = model.cp, model.contact_table, model.contact_header
-    k = kn.principal_candidate(table, header, u, 0.0)
+    k = kn.principal_candidate(table, header, kn.table_position(header, u, 0.0))
     _, lift, _, _, dr, *_ = kn.contact_lookup(table, header, k, u, 0.0)
     v, b2 = cp[kn.CP_V], cp[kn.CP_B2]
     spin = -(creep_x + dr / cp[kn.CP_R]) * v / b2          # ε_x = −b₂ ψ̇/v − Δr/r
-    return kn.wheel_contact(u, lift - load / cp[kn.CP_KZ], 0.0, -creep_y, 0.0, 0.0, 0.0, 0.0, spin, 0.0, 0.0,
-                            0.0, 0.0, 0.0, 0.0, 1.0, cp, table, header), k, u
+    return kn.wheel_contact_tables(u, lift - load / cp[kn.CP_KZ], 0.0, -creep_y, 0.0, 0.0, 0.0, 0.0, spin, 0.0, 0.0,
+                                   0.0, 0.0, 0.0, 0.0, 1.0, cp, table, header), k, u
 
 
 def test_creep_law_inside_the_step_small_creep_is_kalker_large_creep_is_coulomb():
-    """contact.creep_law = 1 in wheel_contact: at 1e-7 creepage the force per creepage is
+    """contact.creep_law = 1 in the step's wheel_contact_tables: at 1e-7 creepage the force per creepage is
     Kalker's G a b C11 (longitudinal) and G a b C22 (lateral) on the Hertz ellipse of the
     tabulated contact point (contact_patch, its closed forms with the elliptic integrals), to
     0.3 % (the step interpolates the Hertz and Kalker tables); at creepage 1 it is μN to 0.1 %."""

@@ -117,6 +117,19 @@ def test_stability_verb_writes_runs_and_the_linear_values(tmp_path, capsys):
     assert (tmp_path / "stability.png").stat().st_size > 10_000
 
 
+def test_profile_is_a_case_dimension(tmp_path, capsys):
+    """--profile a,b: every case on each profile pair, named after it; a name that is no
+    contact.profile is refused naming the allowed ones."""
+    out = st.cases((0.0,), (0.0, 0.1), profiles=("paper", "gost_hollow4_r65"))
+    assert [c.name for c in out] == ["empty on paper", "loaded centred on paper", "loaded A_x=0 A_y=0.1 on paper",
+                                     "empty on gost_hollow4_r65", "loaded centred on gost_hollow4_r65",
+                                     "loaded A_x=0 A_y=0.1 on gost_hollow4_r65"]
+    assert [c.params["contact.profile"] for c in out] == [0.0] * 3 + [4.0] * 3
+    assert out[3].params["cargo.mass"] < out[4].params["cargo.mass"] and out[5].params["cargo.shift_y"] == 0.1
+    assert main(["stability", "--out", str(tmp_path), "--profile", "paper,gost_worn"]) == 2
+    assert "contact.profile = 'gost_worn' is not one of 0 (paper)" in capsys.readouterr().err
+
+
 def test_stability_verb_refuses_a_bad_kick(tmp_path, capsys):
     assert main(["stability", "--out", str(tmp_path), "--kick", "30"]) == 2
     assert "--kick = 30.0 mm" in capsys.readouterr().err

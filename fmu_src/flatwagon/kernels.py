@@ -143,6 +143,18 @@ NO_CONTACT = -0.5  # m: a tabulated lift below it marks "no contact" (the tables
 
 
 @kernel
+def table_position(header, u, th):
+    """Where (u, ϑ) falls on a table's grids: (status 1 above u_max else 0, base offset of
+    candidate 0's lift at the interval's lower nodes, t = (u − u_j)/du, wt = (ϑ − ϑ_m)/dϑ)."""
+    nu, nth = int(header[HDR_NU]), int(header[HDR_NTH])
+    x = (u - header[HDR_U0]) / header[HDR_DU]
+    j = min(max(int(math.floor(x)), 0), nu - 2)
+    y = (th - header[HDR_TH0]) / header[HDR_DTH]
+    m = min(max(int(math.floor(y)), 0), nth - 2)
+    return (1 if x > nu - 1 else 0), j * nth + m, x - j, y - m
+
+
+@kernel
 def contact_lookup(table, header, k, u, th):
     """Candidate k's contact at the wheel's outward shift u (m) and roll ϑ (rad, own side):
     (status, lift h (m), tan γ = ∂h/∂u, ∂²h/∂u² (1/m), Δr (m), ∂Δr/∂u, s_wheel (m), wheel and
@@ -152,19 +164,17 @@ def contact_lookup(table, header, k, u, th):
     its end node; status 1 above u_max (the flange climbed past the table), 2 if candidate k is
     no contact on the interval (a node's lift −1 m), else 0. A tuple rather than an output
     array: no scratch to pass down through the contact functions."""
-    u0, du, nu = header[HDR_U0], header[HDR_DU], int(header[HDR_NU])
-    nth = int(header[HDR_NTH])
-    x = (u - u0) / du
-    status = 0
-    if x > nu - 1:
-        status = 1
-    j = min(max(int(math.floor(x)), 0), nu - 2)
-    t = x - j
-    y = (th - header[HDR_TH0]) / header[HDR_DTH]
-    m = min(max(int(math.floor(y)), 0), nth - 2)
-    wt = y - m
-    sq = nu * nth                       # stride of a quantity
-    base = k * N_TABLE_Q * sq + j * nth + m
+    status, at, t, wt = table_position(header, u, th)
+    return candidate_at(table, header, k, status, at, t, wt)
+
+
+@kernel
+def candidate_at(table, header, k, status, at, t, wt):
+    """contact_lookup of candidate k at a table_position (the grid position is the same for
+    every candidate of a wheel)."""
+    du, nth = header[HDR_DU], int(header[HDR_NTH])
+    sq = int(header[HDR_NU]) * nth      # stride of a quantity
+    base = k * N_TABLE_Q * sq + at
     h0a, h1a = table[base], table[base + nth]          # lift at (j, m), (j + 1, m)
     h0b, h1b = table[base + 1], table[base + nth + 1]  # ... at m + 1
     if h0a < NO_CONTACT or h1a < NO_CONTACT or h0b < NO_CONTACT or h1b < NO_CONTACT:
@@ -181,11 +191,11 @@ def contact_lookup(table, header, k, u, th):
     else:
         t2 = t * t
         t3 = t2 * t
+        dp = (p0 - p1) / du
         lift = ((2.0 * t3 - 3.0 * t2 + 1.0) * p0 + (t3 - 2.0 * t2 + t) * du * g0
                 + (3.0 * t2 - 2.0 * t3) * p1 + (t3 - t2) * du * g1)
-        tg = ((6.0 * t2 - 6.0 * t) * (p0 - p1) / du + (3.0 * t2 - 4.0 * t + 1.0) * g0
-              + (3.0 * t2 - 2.0 * t) * g1)
-        d2 = ((12.0 * t - 6.0) * (p0 - p1) / du + (6.0 * t - 4.0) * g0 + (6.0 * t - 2.0) * g1) / du
+        tg = (6.0 * t2 - 6.0 * t) * dp + (3.0 * t2 - 4.0 * t + 1.0) * g0 + (3.0 * t2 - 2.0 * t) * g1
+        d2 = ((12.0 * t - 6.0) * dp + (6.0 * t - 4.0) * g0 + (6.0 * t - 2.0) * g1) / du
     c = base + 2 * sq
     ddr = ((1.0 - wt) * (table[c + nth] - table[c]) + wt * (table[c + nth + 1] - table[c + 1])) / du
     return (status, lift, tg, d2, _bilinear(table, c, nth, t, wt), ddr, _bilinear(table, base + 3 * sq, nth, t, wt),
@@ -241,56 +251,79 @@ def creep_secant(P, ex, ey, radius, tan_g, curv_w, curv_r, cp, header):
 
 
 @kernel
-def table_candidate(table, header, cp, k, u, th, w0, dw0, du, dth, s):
-    """Candidate k of a wheel on the tables: (status of contact_lookup, its penalty force
-    kz w + cz ẇ before clipping (N), lift, tan γ, ∂²h/∂u², Δr, ∂Δr/∂u, arm, curvatures).
-    w = w0 + h(u, ϑ) with w0 = η_v − z_k − s b₂θ_k, ẇ = dw0 + tan γ·du − s·arm·θ̇; arm =
-    b₂ + s_wheel − tan γ Δr is the lever of the vertical force about the wheelset centre that
-    makes the moment the contact point's (the lateral part acts at r₀ in the step; by the
-    envelope theorem arm = b₂ − ∂h/∂ϑ, the tables' roll axis: the force stays conservative)."""
-    st, lift, tg, d2, dr, ddr, sw, cw, cr = contact_lookup(table, header, k, u, th)
+def table_candidate(table, header, cp, k, pos, w0, dw0, du, dth, s):
+    """Candidate k of a wheel on the tables at its table_position `pos`: (status of
+    contact_lookup, its penalty force kz w + cz ẇ before clipping (N), lift, tan γ, ∂²h/∂u², Δr,
+    ∂Δr/∂u, arm, curvatures). w = w0 + h(u, ϑ) with w0 = η_v − z_k − s b₂θ_k, ẇ = dw0 +
+    tan γ·du − s·arm·θ̇; arm = b₂ + s_wheel − tan γ Δr is the lever of the vertical force about
+    the wheelset centre that makes the moment the contact point's (the lateral part acts at r₀
+    in the step; by the envelope theorem arm = b₂ − ∂h/∂ϑ, the tables' roll axis: the force
+    stays conservative)."""
+    st, lift, tg, d2, dr, ddr, sw, cw, cr = candidate_at(table, header, k, pos[0], pos[1], pos[2], pos[3])
     arm = cp[CP_B2] + sw - tg * dr
     pen = cp[CP_KZ] * (w0 + lift) + cp[CP_CZ] * (dw0 + tg * du - s * arm * dth)
     return st, pen, lift, tg, d2, dr, ddr, arm, cw, cr
 
 
 @kernel
-def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp, table, header):
-    """Wheel–rail contact of one wheel (side s = +1 left, -1 right).
+def principal_candidate(table, header, pos):
+    """The candidate with the highest lift at the table_position `pos` (the one that holds the
+    wheel on its rail bilaterally, wheel_contact_tables), or −1 where none is a contact."""
+    best, top = -1, NO_CONTACT
+    for k in range(int(header[HDR_K])):
+        st, lift, _, _, _, _, _, _, _ = candidate_at(table, header, k, pos[0], pos[1], pos[2], pos[3])
+        if st != 2 and lift > top:
+            best, top = k, lift
+    return best
+
+
+@kernel
+def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp):
+    """Wheel–rail contact of one wheel (side s = +1 left, -1 right) with the paper's profile.
 
     Returns N (vertical rail force on the wheel without the rail inertia, N), the creepages
-    ε_x (before the spin correction) and ε_y, the saturated creep coefficient F (N), Δr, the
-    effective tan γ (the lateral normal force is −s N tan γ), ∂tan γ/∂u, and the vertical
-    force's arm about the wheelset centre (m); u = s·y_rel.
-
-    The paper's profile (cp[CP_TABLE] = 0): eq. (24), one bilateral contact at ±b₂. Tables:
-    every candidate k presses with its own penetration w_k, N_k = kz w_k + cz ẇ_k
-    (table_candidate) where w_k > 0 and N_k > 0, with its own creep coefficient F_k at its own
-    ε_x (its rolling radius); the principal candidate (highest lift) counts also when it does
-    not press, bilaterally as the paper's (10), so that a wheel's vertical stiffness never
-    vanishes and a lifting wheel is detected as today (check_state). The wheel's N, F are the
-    sums, tan γ and the arm N-weighted, Δr and ε_x F-weighted (F ε_x = Σ F_k ε_x,k)."""
+    ε_x (before the spin correction) and ε_y, the saturated creep coefficient F (N), Δr, dΔr/du
+    and d²Δr/du² (u = s·y_rel)."""
     r, b2, v = cp[CP_R], cp[CP_B2], cp[CP_V]
     y_rel = yk + r * th - yp - eh          # contact point relative to the rail (21)
     dy_rel = dyk + r * dth - dyp            # material lateral velocity relative to the rail
     u = s * y_rel
+    dr, drp, drpp = profile(u, cp)
+    w = ev + dr - zk - s * b2 * th          # rail deflection, downward (10)
+    dw = dev + drp * s * (dy_rel - deh) - dzk - s * b2 * dth
+    N = cp[CP_KZ] * w + cp[CP_CZ] * dw      # (31) without a_pz, which is in the mass matrix
+    P = N if N > 0.0 else 0.0
+    ex = -s * b2 * (dps / v + kappa) - dr / r   # (22) with the curve term
     ey = dy_rel / v - psw                        # (23) corrected
-    if cp[CP_TABLE] == 0.0:
-        dr, drp, drpp = profile(u, cp)
-        w = ev + dr - zk - s * b2 * th          # rail deflection, downward (10)
-        dw = dev + drp * s * (dy_rel - deh) - dzk - s * b2 * dth
-        N = cp[CP_KZ] * w + cp[CP_CZ] * dw      # (31) without a_pz, which is in the mass matrix
-        P = N if N > 0.0 else 0.0
-        ex = -s * b2 * (dps / v + kappa) - dr / r   # (22) with the curve term
-        return N, ex, ey, carter_secant(P, ex, ey, cp), dr, drp, drpp, b2
+    return N, ex, ey, carter_secant(P, ex, ey, cp), dr, drp, drpp
+
+
+@kernel
+def wheel_contact_tables(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp, table,
+                         header):
+    """wheel_contact on a profile pair's tables; returns also the vertical force's arm about
+    the wheelset centre (m), and for Δr, dΔr/du, d²Δr/du² the candidates' mean Δr, tan γ (the
+    lateral normal force is −s N tan γ) and ∂tan γ/∂u.
+
+    Every candidate k presses with its own penetration w_k, N_k = kz w_k + cz ẇ_k
+    (table_candidate) where w_k > 0 and N_k > 0, with its own creep coefficient F_k at its own
+    ε_x (its rolling radius); the principal candidate (highest lift) counts also when it does
+    not press, bilaterally as the paper's (10), so that a wheel's vertical stiffness never
+    vanishes and a lifting wheel is detected as with the paper's (check_state). The wheel's N,
+    F are the sums, tan γ and the arm N-weighted, Δr and ε_x F-weighted (F ε_x = Σ F_k ε_x,k)."""
+    r, b2, v = cp[CP_R], cp[CP_B2], cp[CP_V]
+    y_rel = yk + r * th - yp - eh
+    dy_rel = dyk + r * dth - dyp
+    ey = dy_rel / v - psw
     ex0 = -s * b2 * (dps / v + kappa)
     w0 = ev - zk - s * b2 * th
     du = s * (dy_rel - deh)
+    pos = table_position(header, s * y_rel, s * th)
     N, F, Fdr, Ntg, Nd2, Narm = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    top, top_in, top_pen, top_tg, top_d2, top_arm = NO_CONTACT, True, 0.0, 0.0, 0.0, 0.0
+    top, top_in, top_pen, top_tg, top_d2, top_arm = NO_CONTACT, True, 0.0, 0.0, 0.0, b2
     for k in range(int(header[HDR_K])):
-        st, pen, lift, tg, d2, dr, _, arm, cw, cr = table_candidate(table, header, cp, k, u, s * th, w0,
-                                                                    dev - dzk, du, dth, s)
+        st, pen, lift, tg, d2, dr, _, arm, cw, cr = table_candidate(table, header, cp, k, pos, w0, dev - dzk, du,
+                                                                    dth, s)
         if st == 2:
             continue
         pressing = w0 + lift > 0.0 and pen > 0.0
@@ -315,21 +348,24 @@ def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, d
         Nd2 += top_pen * top_d2
         Narm += top_pen * top_arm
     if N == 0.0:
-        return 0.0, ex0, ey, 0.0, 0.0, top_tg, top_d2, top_arm if top > NO_CONTACT else b2
+        return 0.0, ex0, ey, 0.0, 0.0, top_tg, top_d2, top_arm
     dr = Fdr / F if F > 0.0 else 0.0
     return N, ex0 - dr / r, ey, F, dr, Ntg / N, Nd2 / N, Narm / N
 
 
 @kernel
-def principal_candidate(table, header, u, th):
-    """The candidate with the highest lift at (u, ϑ) (the one that holds the wheel on its rail
-    bilaterally, wheel_contact), or −1 where none is a contact."""
-    best, top = -1, NO_CONTACT
-    for k in range(int(header[HDR_K])):
-        st, lift, _, _, _, _, _, _, _ = contact_lookup(table, header, k, u, th)
-        if st != 2 and lift > top:
-            best, top = k, lift
-    return best
+def wheels_on_tables(q, v, psw, kappa, ev, eh, dev, deh, widx, cp, w, table, header):
+    """wheel_contact_tables of both wheels of wheelset w (for wheelset_contact: a function of
+    its own, so that the paper's step does not carry the tables' code inlined)."""
+    iy, iz, it, ip = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 3]
+    kl, kr = 2 * w, 2 * w + 1
+    Nl, exl, eyl, Fl, _, drpl, drppl, arml = wheel_contact_tables(
+        q[iy], q[iz], q[it], psw, q[widx[w, 4]], v[iy], v[iz], v[it], v[ip], v[widx[w, 4]], kappa, ev[kl], eh[kl],
+        dev[kl], deh[kl], 1.0, cp, table, header)
+    Nr, exr, eyr, Fr, _, drpr, drppr, armr = wheel_contact_tables(
+        q[iy], q[iz], q[it], psw, q[widx[w, 5]], v[iy], v[iz], v[it], v[ip], v[widx[w, 5]], kappa, ev[kr], eh[kr],
+        dev[kr], deh[kr], -1.0, cp, table, header)
+    return Nl, exl, eyl, Fl, drpl, drppl, arml, Nr, exr, eyr, Fr, drpr, drppr, armr
 
 
 @kernel
@@ -338,20 +374,26 @@ def wheelset_contact(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, w, table, header
     torque): longitudinal creepages are measured from their F-weighted mean, so that
     T_x,left = −T_x,right = −F_eff (ε_x,left − ε_x,right), F_eff = F_l F_r/(F_l + F_r).
 
-    Returns per wheel (left, right) N, T_x, T_y, tan γ, ∂tan γ/∂u, F, then F_eff and the
-    vertical forces' arms (wheel_contact)."""
+    Returns per wheel (left, right) N, T_x, T_y, tan γ (dΔr/du), ∂tan γ/∂u, F, then F_eff and
+    the vertical forces' arms (b₂ with the paper's profile, wheel_contact_tables' on a pair)."""
     iy, iz, it, ip = widx[w, 0], widx[w, 1], widx[w, 2], widx[w, 3]
     psw = q[ip]
     for m in range(c.shape[0]):
         psw += wyaw[w, m] * c[m]
     kappa = c[w]
     kl, kr = 2 * w, 2 * w + 1
-    Nl, exl, eyl, Fl, drl, drpl, drppl, arml = wheel_contact(
-        q[iy], q[iz], q[it], psw, q[widx[w, 4]], v[iy], v[iz], v[it], v[ip], v[widx[w, 4]],
-        kappa, ev[kl], eh[kl], dev[kl], deh[kl], 1.0, cp, table, header)
-    Nr, exr, eyr, Fr, drr, drpr, drppr, armr = wheel_contact(
-        q[iy], q[iz], q[it], psw, q[widx[w, 5]], v[iy], v[iz], v[it], v[ip], v[widx[w, 5]],
-        kappa, ev[kr], eh[kr], dev[kr], deh[kr], -1.0, cp, table, header)
+    yl, yr, dyl, dyr = q[widx[w, 4]], q[widx[w, 5]], v[widx[w, 4]], v[widx[w, 5]]
+    if cp[CP_TABLE] == 0.0:
+        arml = armr = cp[CP_B2]
+        Nl, exl, eyl, Fl, _, drpl, drppl = wheel_contact(
+            q[iy], q[iz], q[it], psw, yl, v[iy], v[iz], v[it], v[ip], dyl, kappa, ev[kl], eh[kl], dev[kl], deh[kl],
+            1.0, cp)
+        Nr, exr, eyr, Fr, _, drpr, drppr = wheel_contact(
+            q[iy], q[iz], q[it], psw, yr, v[iy], v[iz], v[it], v[ip], dyr, kappa, ev[kr], eh[kr], dev[kr], deh[kr],
+            -1.0, cp)
+    else:
+        (Nl, exl, eyl, Fl, drpl, drppl, arml, Nr, exr, eyr, Fr, drpr, drppr,
+         armr) = wheels_on_tables(q, v, psw, kappa, ev, eh, dev, deh, widx, cp, w, table, header)
     Feff = Fl * Fr / (Fl + Fr) if Fl + Fr > 0.0 else 0.0
     Txl = -Feff * (exl - exr)
     return (Nl, Nr, Txl, -Txl, -Fl * eyl, -Fr * eyr, drpl, drpr, drppl, drppr, Fl, Fr, Feff,
@@ -558,7 +600,19 @@ def contact_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels):
     """Adds the wheel–rail contact forces to `out`; per wheel k = 2w + j into wheels[k]: the
     vertical force N without the rail inertia, the lateral force Y of the rail on the wheel
     (creep plus the lateral part of the normal force, + left) and T_x (N)."""
-    widx, wyaw, cp, table, header = mats[17], mats[18], mats[19], mats[32], mats[33]
+    cp = mats[19]
+    # the paper's profile reads no table: cp in their place keeps its step as fast as before
+    # the tables (two more distinct arrays through wheelset_contact cost 10 % of a step)
+    if cp[CP_TABLE] == 0.0:
+        wheel_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels, cp, cp)
+    else:
+        wheel_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels, mats[32], mats[33])
+
+
+@kernel
+def wheel_forces(q, v, c, ev, eh, dev, deh, mats, out, wheels, table, header):
+    """contact_forces with the tables given."""
+    widx, wyaw, cp = mats[17], mats[18], mats[19]
     r, b2 = cp[CP_R], cp[CP_B2]
     for w in range(4):
         Nl, Nr, Txl, Txr, Tyl, Tyr, drpl, drpr, _, _, _, _, _, arml, armr = wheelset_contact(
@@ -630,10 +684,11 @@ def normal_tangent_tables(q, v, ev, eh, dev, deh, widx, cp, table, header, w, s,
     u = s * (q[iy] + r * q[it] - q[ir] - eh[j])
     du = s * (v[iy] + r * v[it] - v[ir] - deh[j])
     w0 = ev[j] - q[iz] - s * b2 * q[it]
-    top = principal_candidate(table, header, u, s * q[it])
+    pos = table_position(header, u, s * q[it])
+    top = principal_candidate(table, header, pos)
     for k in range(int(header[HDR_K])):
-        st, pen, lift, tg, d2, dr, ddr, arm, _, _ = table_candidate(table, header, cp, k, u, s * q[it], w0,
-                                                                    dev[j] - v[iz], du, v[it], s)
+        st, pen, lift, tg, d2, dr, ddr, arm, _, _ = table_candidate(table, header, cp, k, pos, w0, dev[j] - v[iz], du,
+                                                                    v[it], s)
         if st == 2 or (k != top and (w0 + lift <= 0.0 or pen <= 0.0)):
             continue
         for m in range(6):
@@ -829,11 +884,11 @@ def table_state(q, v, ev, dev, deh, mats, k, u):
         return STATUS_CLIMB
     w0 = ev[k] - q[iz] - s * cp[CP_B2] * q[it]
     du = s * (v[iy] + cp[CP_R] * v[it] - v[ir] - deh[k])
-    top = principal_candidate(table, header, u, s * q[it])
+    pos = table_position(header, u, s * q[it])
+    top = principal_candidate(table, header, pos)
     if top < 0:
         return STATUS_LIFT
-    _, pen, _, _, _, _, _, _, _, _ = table_candidate(table, header, cp, top, u, s * q[it], w0, dev[k] - v[iz], du,
-                                                     v[it], s)
+    _, pen, _, _, _, _, _, _, _, _ = table_candidate(table, header, cp, top, pos, w0, dev[k] - v[iz], du, v[it], s)
     return STATUS_LIFT if pen < 0.0 else STATUS_OK
 
 

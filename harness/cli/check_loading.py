@@ -39,6 +39,8 @@ def add_parser(sub):
                    help="TOML file of limits overriding the standards' (name = value; docs/assessment.md, \"Limits\")")
     p.add_argument("--workers", type=int, default=None, metavar="N", help="worker processes (default: the CPU count)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing dask scheduler")
+    p.add_argument("--profile", default=None, metavar="NAME",
+                   help="wheel/rail profile pair (contact.profile: paper or a shipped pair; default: the model's)")
     p.add_argument("--fmu", default="dist/FlatWagon.fmu", metavar="PATH", help="FMU (default %(default)s)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=main)
@@ -50,6 +52,8 @@ def main(args) -> int:
                          f"(the stability runs go {STABILITY_FACTOR:g} times faster)")
     plan = {"cargo.mass": args.mass, "cargo.shift_x": args.shift_x, "cargo.shift_y": args.shift_y,
             "cargo.height": args.height}
+    if args.profile is not None:
+        plan["contact.profile"] = args.profile
     Parameters(plan)                    # a bad value: the parameter's name and range, before any run
     limits = read_limits(args.limits) if args.limits else None
     out = Path(args.out) if args.out else Path("out") / default_folder(plan, args.speed_max, args.quick)

@@ -28,6 +28,17 @@ def _floats(text):
         raise ValueError(f"expected comma-separated numbers, got {text!r}") from None
 
 
+def profile_list(text) -> tuple[str, ...]:
+    """--profile's comma-separated contact.profile names, each checked (ParameterError naming
+    the allowed ones); () for None."""
+    if text is None:
+        return ()
+    names = tuple(x.strip() for x in text.split(","))
+    for name in names:
+        Parameters({"contact.profile": name})
+    return names
+
+
 def add_parser(sub):
     p = sub.add_parser("stability", help="nonlinear critical speed on tangent track (time domain) next to the linear one",
                        description=__doc__.split("\n\n")[1].replace("\n", " "))
@@ -46,6 +57,8 @@ def add_parser(sub):
     p.add_argument("--distance", type=float, default=500.0,
                    help="irregular stretch (ORE B176 low) before the ideal track, m (default %(default)s)")
     p.add_argument("--params", default=None, help="parameters TOML (default: the defaults)")
+    p.add_argument("--profile", metavar="LIST", default=None,
+                   help="contact.profile names, comma-separated: every case on each (default: the parameters')")
     p.add_argument("--workers", metavar="N", type=int, default=2, help="worker processes (default %(default)s)")
     p.set_defaults(func=main)
 
@@ -56,7 +69,7 @@ def main(args) -> int:
     if not args.duration >= 2:
         raise ValueError(f"--duration = {args.duration!r} s must be at least 2 s")
     base = Parameters.from_toml(args.params) if args.params else Parameters()
-    case_list = cases(_floats(args.shift_x), _floats(args.shift_y), base)
+    case_list = cases(_floats(args.shift_x), _floats(args.shift_y), base, profile_list(args.profile))
     options = {"v_min": args.v_min * KMH, "v_max": args.v_max * KMH, "step": args.step * KMH,
                "tol": args.tol * KMH, "kick": args.kick * 1e-3, "duration": args.duration,
                "distance": args.distance}

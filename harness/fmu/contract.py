@@ -46,7 +46,7 @@ def _contract() -> dict[str, tuple[str, str]]:
         c[name] = ("output", unit)
     for name, unit in (("speed", "m/s"), ("cargo.mass", "kg"), ("cargo.shift_x", "m"), ("cargo.shift_y", "m"),
                        ("cargo.height", "m"), ("wheel.conicity", "1"), ("contact.friction", "1"),
-                       ("solver.step", "s")):
+                       ("contact.profile", "1"), ("contact.creep_law", "1"), ("solver.step", "s")):
         c[name] = ("parameter", unit)
     return c
 

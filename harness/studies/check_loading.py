@@ -228,4 +228,5 @@ def default_folder(plan: dict, speed_max: float, quick: bool) -> str:
     """'check-loading_m63t_ax0.77_ay0.1_h2.3_v90': the results folder `flatwagon check-loading`
     names after the plan and the speed."""
     return (f"check-loading_m{plan['cargo.mass'] / 1e3:g}t_ax{plan['cargo.shift_x']:g}_ay{plan['cargo.shift_y']:g}"
-            f"_h{plan['cargo.height']:g}_v{speed_max:g}" + ("_quick" if quick else ""))
+            f"_h{plan['cargo.height']:g}_v{speed_max:g}" + ("_quick" if quick else "")
+            + (f"_{plan['contact.profile']}" if "contact.profile" in plan else ""))

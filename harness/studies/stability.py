@@ -347,14 +347,19 @@ class Case:
     params: Parameters
 
 
-def cases(shift_x=(0.0, 0.77), shift_y=(0.0, 0.1, 0.2), base: Parameters | None = None) -> list[Case]:
-    """The empty wagon and the loaded one on an (A_x, A_y) grid; (0, 0) is 'loaded centred'."""
+def cases(shift_x=(0.0, 0.77), shift_y=(0.0, 0.1, 0.2), base: Parameters | None = None, profiles=()) -> list[Case]:
+    """The empty wagon and the loaded one on an (A_x, A_y) grid; (0, 0) is 'loaded centred'.
+    With `profiles` (contact.profile names) every case on each of them, named '... on <profile>'."""
     base = base or Parameters()
-    out = [Case("empty", linear.empty(base))]
-    for ax in shift_x:
-        for ay in shift_y:
-            name = "loaded centred" if ax == 0 and ay == 0 else f"loaded A_x={ax:g} A_y={ay:g}"
-            out.append(Case(name, base.updated({"cargo.shift_x": ax, "cargo.shift_y": ay})))
+    out = []
+    for profile in profiles or (None,):
+        b = base if profile is None else base.updated({"contact.profile": profile})
+        on = "" if profile is None else f" on {profile}"
+        out.append(Case("empty" + on, linear.empty(b)))
+        for ax in shift_x:
+            for ay in shift_y:
+                name = "loaded centred" if ax == 0 and ay == 0 else f"loaded A_x={ax:g} A_y={ay:g}"
+                out.append(Case(name + on, b.updated({"cargo.shift_x": ax, "cargo.shift_y": ay})))
     return out
 
 

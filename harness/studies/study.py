@@ -47,15 +47,17 @@ MAP_SPEEDS, MAP_DURATION = [50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0], 
 QUICK_MAP_SPEEDS, QUICK_MAP_DURATION = [50.0, 90.0], 5.0
 
 
-def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, axes: dict | None = None):
+def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, axes: dict | None = None,
+                profile: str | None = None):
     """The study's sweep (quick: the 4-run CI grid on a 60 m curve); `curve` (m) and `axes`
-    override the curve length and the grid (the convergence study runs longer curves)."""
+    override the curve length and the grid (the convergence study runs longer curves);
+    `profile` a contact.profile name (default: the model's)."""
     tangent, transition, length = (10.0, 30.0, 60.0) if quick else (30.0, 60.0, 250.0)
     curve = length if curve is None else curve
     base = {"name": "headline study",
             "run": {"start": 0.0, "distance": tangent + transition + curve - 6.0,
                     "communication_step": 0.001, "output_interval": 0.01},
-            "parameters": dict(PARAMETERS),
+            "parameters": study_parameters(profile),
             "track": {"segments": [{"type": "tangent", "length": tangent},
                                    {"type": "transition", "length": transition, "radius": RADIUS, "cant": CANT},
                                    {"type": "curve", "length": curve, "radius": RADIUS, "cant": CANT}],
@@ -67,20 +69,25 @@ def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, 
 
 # -- tangent-track stability map ------------------------------------------------------------------
 
-def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float) -> dict:
+def study_parameters(profile: str | None = None) -> dict:
+    """The study's parameters, on the contact.profile `profile` if given."""
+    return dict(PARAMETERS) if profile is None else {**PARAMETERS, "contact.profile": profile}
+
+
+def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float, profile: str | None = None) -> dict:
     """Kick runs of the study's loaded wagon with the CoM at (shift_x, shift_y) (m) on tangent
     track at the grid speeds (km/h), bisected (critical_speed_on_grid): the critical speed's
     bracket (m/s) and every run."""
-    params = Parameters({**PARAMETERS, "cargo.shift_x": shift_x, "cargo.shift_y": shift_y})
+    params = Parameters({**study_parameters(profile), "cargo.shift_x": shift_x, "cargo.shift_y": shift_y})
     cs = critical_speed_on_grid(params, [v * KMH for v in speeds_kmh], duration=duration)
     return {"cargo.shift_x": shift_x, "cargo.shift_y": shift_y, "critical_speed": cs.speed,
             "bracket": list(cs.bracket), "text": str(cs), "runs": [asdict(r) for r in cs.runs]}
 
 
-def stability_map(client, loadings, speeds_kmh, duration, progress=True) -> list[dict]:
+def stability_map(client, loadings, speeds_kmh, duration, progress=True, profile=None) -> list[dict]:
     """map_point for every (A_x, A_y) of `loadings` on the dask client, in loading order."""
     from dask.distributed import as_completed
-    futures = {client.submit(map_point, ax, ay, list(speeds_kmh), duration, pure=False): i
+    futures = {client.submit(map_point, ax, ay, list(speeds_kmh), duration, profile, pure=False): i
                for i, (ax, ay) in enumerate(loadings)}
     bar = None
     if progress:
@@ -276,14 +283,18 @@ def comparison_markdown(found: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, scheduler=None, progress=True, with_csv=False):
-    """The curve sweep and the stability map on one dask cluster, then the hunting criterion,
-    the findings, the figures, comparison.md and study.json in `out`. Returns (rows, findings,
-    wall times in s: {"sweep", "stability_map", "total"})."""
+def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, scheduler=None, progress=True, with_csv=False,
+              profile=None):
+    """The curve sweep and the stability map on one dask cluster (on the contact.profile
+    `profile`, default the model's), then the hunting criterion, the findings, the figures,
+    comparison.md and study.json in `out`. Returns (rows, findings, wall times in s:
+    {"sweep", "stability_map", "total"})."""
     from . import figures
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    sweep = study_sweep(quick)
+    if profile is not None:
+        Parameters({"contact.profile": profile})     # a bad name: the allowed ones, before any run
+    sweep = study_sweep(quick, profile=profile)
     loadings = [(ax, ay) for ax in sweep.axes["cargo.shift_x"] for ay in sweep.axes["cargo.shift_y"]]
     speeds, duration = (QUICK_MAP_SPEEDS, QUICK_MAP_DURATION) if quick else (MAP_SPEEDS, MAP_DURATION)
     t0 = time.perf_counter()
@@ -291,7 +302,7 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     try:
         rows = run_sweep(sweep, fmu, out=out, client=client, progress=progress)
         t1 = time.perf_counter()
-        smap = stability_map(client, loadings, speeds, duration, progress=progress)
+        smap = stability_map(client, loadings, speeds, duration, progress=progress, profile=profile)
     finally:
         client.close()
         if cluster is not None:
@@ -309,7 +320,8 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     (out / "comparison.md").write_text(comparison_markdown(found), encoding="utf-8")
     with open(out / "study.json", "w", encoding="utf-8") as f:
         json.dump({"runs": len(rows), "failed": sum(r["status"] != "ok" for r in rows), "wall_time_s": wall,
-                   "quick": quick, "radius_m": RADIUS, "cant_m": CANT, "axes": sweep.axes,
+                   "quick": quick, "profile": profile or "default", "radius_m": RADIUS, "cant_m": CANT,
+                   "axes": sweep.axes,
                    "criteria": "every criterion of docs/assessment.md, and stability.hunting from the stability map",
                    "stability_map": {"speeds_kmh": speeds, "duration_s": duration, "loadings": smap},
                    "findings": found, "oscillation_mm_mrad": osc,
