@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="8edddc54-fdbc-11f1-a4ec-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T04:02:52+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="35e09070-fdcf-11f1-b7d9-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T06:16:23+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
 	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="FlatWagon" canNotUseMemoryManagementFunctions="true"/>
 	<UnitDefinitions>
 		<Unit name="1">
@@ -598,31 +598,37 @@
 		<ScalarVariable name="contact.creep_scale" valueReference="177" description="multiplier on the creep coefficient of eq. (29) (1 = the paper's formula)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="1" min="0.01" max="2" start="1"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.stiffness_z" valueReference="178" description="vertical track stiffness per rail under one wheel (k_z)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="contact.profile" valueReference="178" description="wheel/rail profile pair: 0 the paper's formula (eq. 24, wheel.conicity ...), else a shipped pair's contact tables (wheel.radius and wheel.half_contact_spacing then the pair's)" causality="parameter" variability="fixed" initial="exact">
+			<Real unit="1" min="0" max="4" start="0"/>
+		</ScalarVariable>
+		<ScalarVariable name="contact.creep_law" valueReference="179" description="creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation (needs a profile pair)" causality="parameter" variability="fixed" initial="exact">
+			<Real unit="1" min="0" max="1" start="0"/>
+		</ScalarVariable>
+		<ScalarVariable name="track.stiffness_z" valueReference="180" description="vertical track stiffness per rail under one wheel (k_z)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N/m" min="1000000" max="1000000000" start="70000000"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.stiffness_y" valueReference="179" description="lateral track stiffness per rail under one wheel (k_y)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="track.stiffness_y" valueReference="181" description="lateral track stiffness per rail under one wheel (k_y)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N/m" min="1000000" max="1000000000" start="30000000"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.dissipation" valueReference="180" description="track dissipation: damping = χ·stiffness (χ)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="track.dissipation" valueReference="182" description="track dissipation: damping = χ·stiffness (χ)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="s" min="0" max="0.1" start="0.0015"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.inertia_z" valueReference="181" description="vertical inertial track coefficient (a_pz)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="track.inertia_z" valueReference="183" description="vertical inertial track coefficient (a_pz)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="kg" min="0" max="10000" start="500"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.inertia_y" valueReference="182" description="lateral inertial track coefficient (a_py)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="track.inertia_y" valueReference="184" description="lateral inertial track coefficient (a_py)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="kg" min="0" max="10000" start="200"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.rail_mass" valueReference="183" description="lateral rail mass under one wheel (m_p)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="track.rail_mass" valueReference="185" description="lateral rail mass under one wheel (m_p)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="kg" min="10" max="10000" start="150"/>
 		</ScalarVariable>
-		<ScalarVariable name="solver.step" valueReference="184" description="internal integration step" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="solver.step" valueReference="186" description="internal integration step" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="s" min="1e-06" max="0.005" start="0.0005"/>
 		</ScalarVariable>
-		<ScalarVariable name="solver.jacobian_reuse" valueReference="185" description="steps an iteration matrix is reused (renewed earlier only when the step changes)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="solver.jacobian_reuse" valueReference="187" description="steps an iteration matrix is reused (renewed earlier only when the step changes)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="1" min="1" max="1000" start="4"/>
 		</ScalarVariable>
-		<ScalarVariable name="solver.max_communication_step" valueReference="186" description="longest communication step the FMU accepts: a longer one is refused instead of blocking the host (at ~20x real time, 60 s of simulated time take ~3 s)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="solver.max_communication_step" valueReference="188" description="longest communication step the FMU accepts: a longer one is refused instead of blocking the host (at ~20x real time, 60 s of simulated time take ~3 s)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="s" min="0.001" max="3600" start="60"/>
 		</ScalarVariable>
 	</ModelVariables>

@@ -219,6 +219,25 @@ def test_simulate_fmu_with_parameters_and_curve_input(fmu_path):
     assert np.all(np.isfinite(res["body.ay"]))
 
 
+def test_fmu_runs_on_a_profile_pair_and_refuses_a_bad_one(fmu_path):
+    """contact.profile / contact.creep_law reach the FMU: on the hollow-worn pair with Polach's
+    creep it runs (a second unzipped copy in this process: the tables are read at the package's
+    import, not from the folder of the first copy, which fmpy has removed) to the native
+    model's wheel load; a value outside the enumeration is refused naming the allowed ones."""
+    values = {"contact.profile": 4.0, "contact.creep_law": 1.0}
+    for _ in range(2):
+        res = simulate_fmu(str(fmu_path), stop_time=0.05, step_size=H, output_interval=H, start_values=values,
+                           output=["wheel.Q[1].left"])
+    native = Simulator(Parameters(values), TrackInput())
+    native.advance(0.05)
+    assert res["wheel.Q[1].left"][-1] == pytest.approx(native.outputs()["wheel.Q[1].left"], rel=1e-9)
+    messages = []
+    with pytest.raises(FMICallException):
+        simulate_fmu(str(fmu_path), stop_time=0.01, start_values={"contact.profile": 7.0},
+                     logger=lambda *a: messages.append(str(a[-1])))
+    assert any("contact.profile = 7.0 is not one of 0 (paper), 1 (s1002_uic60)" in m for m in messages)
+
+
 @pytest.mark.parametrize("bogie", [0, 1], ids=["paper", "three-piece"])
 def test_fmu_equals_native_simulator(md, unzipdir, vr, bogie):
     """Bit for bit, the paper's bogie and the three-piece one (48 coordinates)."""

@@ -12,7 +12,6 @@ compares. Reading them needs numpy only: the FMU's self-contained bundle carries
 from __future__ import annotations
 
 import sys
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -35,10 +34,19 @@ def profile_name(params) -> str:
     return PROFILES[int(params["contact.profile"])]
 
 
-@lru_cache(maxsize=None)
-def _shipped():
+def _read():
     with np.load(TABLES, allow_pickle=False) as z:
         return {k: z[k] for k in z.files}
+
+
+# read at import (≈ 0.05 s, once per process), not at the first model on a pair: an FMU's
+# package stays imported after its unzipped folder is gone (fmpy deletes it after a run), and a
+# later instance in the same process would find no file to read
+_SHIPPED = _read()
+
+
+def _shipped():
+    return _SHIPPED
 
 
 def step_arrays(params):
