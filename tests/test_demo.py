@@ -74,19 +74,20 @@ def test_study_doc_has_the_committed_plots():
 
 def test_study_on_a_profile_pair_runs_every_sweep_point_and_map_point_on_it(monkeypatch):
     """The study's --profile reaches the curve sweep's scenarios and the stability map's model
-    (its kick runs are replaced by one that records the parameters); a bad name is refused
+    (its runs by every method are replaced by one that records the parameters); a bad name is refused
     before any run."""
     from flatwagon_harness.studies import study
     sweep = study.study_sweep(quick=True, profile="gost_hollow4_r65")
     assert sweep.base["parameters"]["contact.profile"] == "gost_hollow4_r65"
     seen = []
 
-    def grid(params, speeds, duration):
+    def grid(params, speeds, duration, distance):
         seen.append(params["contact.profile"])
         from flatwagon_harness.studies.stability import CriticalSpeed
-        return CriticalSpeed(20.0, (15.0, 25.0), [])
-    monkeypatch.setattr(study, "critical_speed_on_grid", grid)
-    study.map_point(0.0, 0.1, [50.0], 1.0, "gost_hollow4_r65")
+        cs = CriticalSpeed(20.0, (15.0, 25.0), [])
+        return "kick", cs, {"kick": cs}
+    monkeypatch.setattr(study, "lowest_on_grid", grid)
+    study.map_point(0.0, 0.1, [50.0], 1.0, profile="gost_hollow4_r65")
     assert seen == [4.0]
     with pytest.raises(ValueError, match="contact.profile = 'new' is not one of"):
         study.run_study("unused", profile="new")
