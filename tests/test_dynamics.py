@@ -267,7 +267,7 @@ def test_the_python_api_step_is_the_kernels_step_and_its_state_assigns_in_place(
     assert sim.q[1] - q[1] > 0.9e-4        # the step started from the assigned state
     with pytest.raises(ValueError, match=rf"Simulator.slip takes {sim.slip.size} values, not 3"):
         sim.slip = np.zeros(3)
-    with pytest.raises(InputError, match="takes 24 or 40 track input values, not 23"):
+    with pytest.raises(InputError, match="takes 24, 40 or 56 track input values, not 23"):
         sim.set_input_values(np.zeros(23))
 
 
@@ -295,7 +295,7 @@ def test_paper_bogie_reproduces_the_reference_run():
     """bogie.model = 0 (the paper's bogie) runs as the model did before the three-piece bogie
     existed: harness/reference/FlatWagon_ref.csv was written by make_reference.py (native
     Simulator, inputs of FlatWagon_in.csv as written) at the commit that last changed it, which
-    came before it; every one of the 67 outputs over the whole 2 s reference run is reproduced
+    came before it; every one of its 67 outputs over the whole 2 s reference run is reproduced
     to 1e-9 of its peak (the CSV's 10 significant digits)."""
     from pathlib import Path
 
@@ -320,5 +320,7 @@ def test_paper_bogie_reproduces_the_reference_run():
     out = np.array(rows)
     assert len(out) == len(ref.time) == 1001
     for j, name in enumerate(OUTPUT_NAMES):
+        if name not in ref.outputs:      # the external track's outputs came later
+            continue
         peak = np.max(np.abs(ref.outputs[name]))
         assert np.max(np.abs(out[:, j] - ref.outputs[name])) <= 1e-9 * peak, name

@@ -5,24 +5,61 @@ Conventions: x the rolling direction, y lateral. A, B (1/m) are Hertz's relative
 A = ½(1/R_wheel,x + 1/R_rail,x) along x and B = ½(κ_wheel,y + κ_rail,y) across (convex
 positive, as `contact_geometry.WheelTable`'s curv_wheel and curv_rail); a and b (m) the
 ellipse's semi-axes along x and y. Both bodies steel with the same E and ν unless given.
+No scipy: the FMU's model imports this module (the Hertz stiffness of the external track).
 """
 from __future__ import annotations
 
 import math
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk
 
 E_STEEL = 2.1e11   # Pa
 NU_STEEL = 0.28    # the Manchester benchmark's and CONTACT's value for wheel and rail steel
 
 
+def complete_elliptic(m):
+    """(K(m), E(m)), the complete elliptic integrals of the first and second kind of parameter
+    m = e² in [0, 1), by the arithmetic-geometric mean (Abramowitz & Stegun 17.6):
+    K = π/(2 a_∞), E = K (1 − Σ 2ⁿ⁻¹ c_n²), c_0² = m."""
+    a, b, c2 = 1.0, math.sqrt(1.0 - m), m
+    total, weight = 0.5 * c2, 0.5
+    while True:
+        c = 0.5 * (a - b)
+        a, b = 0.5 * (a + b), math.sqrt(a * b)
+        weight *= 2.0
+        total += weight * c * c
+        if abs(c) <= 1e-9 * a:     # quadratic convergence: the next c² is below 1e-32
+            break
+    K = math.pi / (2.0 * a)
+    return K, K * (1.0 - total)
+
+
 def _curvature_ratio(e2):
     """B/A of an ellipse with a ≥ b, e² = 1 − (b/a)² (Johnson, Contact Mechanics, eq. 4.39):
-    [(a/b)² E(e) − K(e)] / [K(e) − E(e)], with scipy's parameter m = e²."""
-    K, E = ellipk(e2), ellipe(e2)
+    [(a/b)² E(e) − K(e)] / [K(e) − E(e)]."""
+    K, E = complete_elliptic(e2)
     return (E / (1.0 - e2) - K) / (K - E)
+
+
+def _ellipse(A, B):
+    """(e², smaller, larger curvature) of the Hertz ellipse of relative curvatures A, B > 0;
+    e² = 0 for a circle (to 1e-7: the elliptic branch loses digits there). e² by bisection
+    of the increasing _curvature_ratio to the last bit."""
+    if A <= 0.0 or B <= 0.0:
+        raise ValueError(f"Hertz contact needs A, B > 0 (convex relative curvatures), got A = {A} 1/m, B = {B} 1/m")
+    small, large = min(A, B), max(A, B)
+    ratio = large / small
+    if ratio - 1.0 < 1e-6:
+        return 0.0, small, large
+    lo, hi = 1e-8, 1.0 - 1e-12
+    while True:
+        mid = 0.5 * (lo + hi)
+        if not lo < mid < hi:
+            return mid, small, large
+        if _curvature_ratio(mid) < ratio:
+            lo = mid
+        else:
+            hi = mid
 
 
 def hertz_semi_axes(normal_force, A, B, youngs_modulus=E_STEEL, poisson=NU_STEEL):
@@ -31,21 +68,32 @@ def hertz_semi_axes(normal_force, A, B, youngs_modulus=E_STEEL, poisson=NU_STEEL
     smaller relative curvature. E* = E/(2(1 − ν²)) for two equal bodies; with e the
     eccentricity (from B/A), a_major³ = 3N(K − E)/(2π e² E* C_minor) (Johnson §4.2), C_minor
     the smaller of A and B; circular contact (A = B) a³ = 3NR/(4E*), R = 1/(A + B)."""
-    if normal_force < 0.0 or A <= 0.0 or B <= 0.0:
-        raise ValueError(f"Hertz contact needs normal_force >= 0 and A, B > 0 (convex relative "
-                         f"curvatures), got N = {normal_force} N, A = {A} 1/m, B = {B} 1/m")
+    if normal_force < 0.0:
+        raise ValueError(f"Hertz contact needs normal_force >= 0, got N = {normal_force} N")
+    e2, small, large = _ellipse(A, B)
     e_star = youngs_modulus / (2.0 * (1.0 - poisson * poisson))
-    small, large = min(A, B), max(A, B)
-    ratio = large / small
-    if ratio - 1.0 < 1e-6:     # circular to 1e-7 (the elliptic branch loses digits there)
+    if e2 == 0.0:
         c = (3.0 * normal_force / (4.0 * e_star * (A + B))) ** (1.0 / 3.0)
         return c, c
-    e2 = brentq(lambda m: _curvature_ratio(m) - ratio, 1e-8, 1.0 - 1e-12, xtol=1e-15, rtol=1e-15)
-    K, E = ellipk(e2), ellipe(e2)
+    K, E = complete_elliptic(e2)
     major = (3.0 * normal_force * (K - E) / (2.0 * math.pi * e2 * e_star * small)) ** (1.0 / 3.0)
     minor = major * math.sqrt(1.0 - e2)
     # the major axis lies along the smaller relative curvature
     return (major, minor) if A <= B else (minor, major)
+
+
+def hertz_approach(normal_force, A, B, youngs_modulus=E_STEEL, poisson=NU_STEEL):
+    """Mutual approach δ (m) of the two bodies under normal_force (N): δ = 3N K(e)/(2π a E*),
+    a the major semi-axis (Johnson eq. 4.37 with p₀ = 3N/(2πab)); δ = a²/R for a circle."""
+    a, b = hertz_semi_axes(normal_force, A, B, youngs_modulus, poisson)
+    e2, _, _ = _ellipse(A, B)
+    e_star = youngs_modulus / (2.0 * (1.0 - poisson * poisson))
+    return 3.0 * normal_force * complete_elliptic(e2)[0] / (2.0 * math.pi * max(a, b) * e_star)
+
+
+def hertz_stiffness(normal_force, A, B, youngs_modulus=E_STEEL, poisson=NU_STEEL):
+    """Normal contact stiffness dN/dδ (N/m) at normal_force (N): δ ∝ N^(2/3), so 3N/(2δ)."""
+    return 1.5 * normal_force / hertz_approach(normal_force, A, B, youngs_modulus, poisson)
 
 
 # Kalker's linear creep coefficients (Kalker, Three-dimensional elastic bodies in rolling

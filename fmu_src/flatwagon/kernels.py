@@ -54,7 +54,10 @@ CP_MU0, CP_DELTA, CP_ALPHA1, CP_B2, CP_R, CP_V, CP_KZ, CP_CZ, CP_FFR, CP_CREEP, 
 # seated centre-plate stiffness and radius, centre-plate load per bogie (2), and per bogie the
 # 8 curve-input coefficients of the relative roll (2 × 8)
 CP_SB_GAP, CP_SB_K, CP_SB_B, CP_CP_K, CP_CP_R, CP_CP_LOAD, CP_CP_ROLL_C = 12, 13, 14, 15, 16, 17, 19
-N_CP = 35
+# 1 with an external track: the lateral rate channel deh is the rail's own (material) velocity,
+# which the lateral creepage sees as it sees the internal rail mass's; 0: an irregularity's rate
+CP_RAIL_VELOCITY = 35
+N_CP = 36
 ROLL_BODY, ROLL_BOLSTER = 3, 42   # topology.ROLL, topology.bolster_roll(0)
 
 STATUS_OK, STATUS_NONFINITE, STATUS_CLIMB, STATUS_BLOWUP, STATUS_LIFT = 0, 1, 2, 3, 4
@@ -118,11 +121,12 @@ def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, d
     and d²Δr/du² (u = s·y_rel)."""
     r, b2, v = cp[CP_R], cp[CP_B2], cp[CP_V]
     y_rel = yk + r * th - yp - eh          # contact point relative to the rail (21)
-    dy_rel = dyk + r * dth - dyp            # material lateral velocity relative to the rail
+    moving = cp[CP_RAIL_VELOCITY]
+    dy_rel = dyk + r * dth - dyp - moving * deh    # material lateral velocity relative to the rail
     u = s * y_rel
     dr, drp, drpp = profile(u, cp)
     w = ev + dr - zk - s * b2 * th          # rail deflection, downward (10)
-    dw = dev + drp * s * (dy_rel - deh) - dzk - s * b2 * dth
+    dw = dev + drp * s * (dy_rel - (1.0 - moving) * deh) - dzk - s * b2 * dth
     N = cp[CP_KZ] * w + cp[CP_CZ] * dw      # (31) without a_pz, which is in the mass matrix
     P = N if N > 0.0 else 0.0
     f = creep_coefficient(P, cp)
@@ -479,6 +483,22 @@ def assemble(a_c, a_k, mats, Kc, Cc, S, with_mass):
         for a in range(6):
             for b in range(6):
                 S[widx[w, a], widx[w, b]] += a_c * Cc[w, a, b] + a_k * Kc[w, a, b]
+    if with_mass:
+        for a in range(n):
+            if Mp[a] == Mp[a + 1]:    # no mass: a held coordinate (held_rows), its row the identity
+                for b in range(n):
+                    S[a, b] = 0.0
+                S[a, a] = 1.0
+
+
+@kernel
+def held_rows(Mp, rhs):
+    """Zero the right-hand side of every coordinate without mass (an empty row of M): such a
+    coordinate (the lateral rail masses with an external track, model.py) does not move, and
+    with assemble's identity row its increment is zero."""
+    for a in range(Mp.shape[0] - 1):
+        if Mp[a] == Mp[a + 1]:
+            rhs[a] = 0.0
 
 
 @kernel
@@ -666,6 +686,7 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
             gq[a] = gt * v[a]
         put(rhs, 0, f_in)
         stage_forces(q, v, gq, c, ev, eh, dev, deh, slip, mats, Kc, x, rhs, wheels)
+        held_rows(Mp, rhs)
         lu_solve(S, order, nb_ptr, nb_idx, rhs)
         for a in range(n):
             k1v[a] = rhs[a]
@@ -681,6 +702,7 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
         put(rhs, 0, f_in)
         stage_forces(q2, v2, gq, c, ev, eh, dev, deh, slip, mats, Kc, x, rhs, wheels)
         csr_matvec_sub(Mp, Mi, Mv, m2, rhs)
+        held_rows(Mp, rhs)
         lu_solve(S, order, nb_ptr, nb_idx, rhs)
         for a in range(n):
             k2q = rq[a] + gt * rhs[a]
@@ -741,7 +763,7 @@ def derailment(Q, Y, nadal):
     return K, max_yq
 
 
-N_OUTPUTS = 67
+N_OUTPUTS = 87
 N_REPORTED = 12  # element forces the outputs need: securing 1-4, then axle box lateral (w, j)
 
 
@@ -750,7 +772,7 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     """All outputs, in the order of simulator.OUTPUT_NAMES, into `out` (SI units).
 
     aux = (Minv, acc_rows, body a_q row (8), reported-element rows B (12×N_Q), E (12×8),
-    E_rate (12×8), k, β, friction element of the row or −1 (12 each), [speed, g, nadal, ℓ],
+    E_rate (12×8), k, β, friction element of the row or −1 (12 each), [speed, g, nadal, ℓ, ℓ₁],
     scratch (N_Q + N_Q + 24 + 12 + 24)); only the rows acc_rows of M⁻¹ are used: the accelerations
     the outputs need."""
     Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, scratch = aux
@@ -773,7 +795,7 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
                 a += m * f[b]
         acc[r] = a
     loads_of_wheels(wheels, acc, mats, Q, Yl, Tx)
-    speed, g, nadal, half_base = sc[0], sc[1], sc[2], sc[3]
+    speed, g, nadal, half_base = sc[0], sc[1], sc[2], sc[3]   # sc[4]: the bogie's half wheelbase
     a_q = 0.0
     for k in range(c.shape[0]):
         a_q += aq_row[k] * c[k]
@@ -817,6 +839,12 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
         out[31 + 3 * k] = Q[k]
         out[32 + 3 * k] = Yl[k]
         out[33 + 3 * k] = Yl[k] / max(Q[k], 1.0)
+        # what the wheel puts on the rail, for a track model: Q down, −Y
+        out[67 + k] = Q[k]
+        out[75 + k] = -Yl[k]
+    # the wheelsets' track positions, x = ±ℓ ± ℓ₁ from the wagon centre
+    for w in range(4):
+        out[83 + w] = out[10] + (half_base if w < 2 else -half_base) + (sc[4] if w % 2 == 0 else -sc[4])
     K, max_yq = derailment(Q, Yl, nadal)
     out[55] = K
     out[56] = max_yq
@@ -835,18 +863,42 @@ def output_vector(q, v, t, c, ev, eh, dev, deh, slip, filt, mats, aux, out):
     out[66] = FILTER_OMEGA * (filt[4] - filt[5]) + g
 
 
+N_EXTERNAL_INPUTS = 56   # the 24 track inputs, then the external rail's z, vz, y, vy per wheel (8 each)
+
+
+@kernel
+def external_rail(new, inputs):
+    """The held inputs (40, TrackInput layout) of an external track's 56 (N_EXTERNAL_INPUTS):
+    the rail's displacement at the contact point adds to the irregularity (the wheel meets the
+    rail where it is), and the rates are the rail's velocities (deh: its material velocity,
+    CP_RAIL_VELOCITY; the irregularities' own rates have no role: the Hertz contact has no damping)."""
+    for k in range(24):
+        inputs[k] = new[k]
+    for k in range(8):
+        inputs[8 + k] += new[24 + k]
+        inputs[16 + k] += new[40 + k]
+        inputs[24 + k] = new[32 + k]
+        inputs[32 + k] = new[48 + k]
+
+
 @kernel
 def accept_inputs(new, inputs, previous, t, t_inputs, limits):
-    """Take new track inputs: 40 values (rates given) or 24 (curvature, superelevation, eta_v,
+    """Take new track inputs: 40 values (rates given), 24 (curvature, superelevation, eta_v,
     eta_h; the rates are the backward difference from the inputs held so far over the time
-    since they were set, or kept when no time has passed). Returns −1, or the index (in the
-    40-value layout) of the first non-finite or out-of-limit value, leaving the inputs
-    unchanged."""
+    since they were set, or kept when no time has passed) or N_EXTERNAL_INPUTS (external_rail;
+    `limits` then has 72 values, the rail's from 40 on). Returns −1, or the index (in the
+    40-value layout, the rail's from 40 on) of the first non-finite or out-of-limit value,
+    leaving the inputs unchanged."""
     n_new = new.shape[0]
     for k in range(n_new):
-        if not abs(new[k]) <= limits[k]:
-            return k
+        at = k if k < 24 or n_new != N_EXTERNAL_INPUTS else k + 16
+        if not abs(new[k]) <= limits[at]:
+            return at
     put(previous, 0, inputs)
+    if n_new == N_EXTERNAL_INPUTS:
+        external_rail(new, inputs)
+        t_inputs[0] = t
+        return -1
     for k in range(n_new):
         inputs[k] = new[k]
     if n_new == 24:
@@ -946,7 +998,7 @@ def unpack_work(wb):
     return S, Kc, Cc, info, wb[WORK_STATE:]
 
 
-AUX_SIZE = N_Q * N_Q + 8 + N_REPORTED * (N_Q + 8 + 8 + 3) + 4 + 2 * N_Q + 48 + N_REPORTED
+AUX_SIZE = N_Q * N_Q + 8 + N_REPORTED * (N_Q + 8 + 8 + 3) + 5 + 2 * N_Q + 48 + N_REPORTED
 
 
 @njit(cache=True, inline='always')
@@ -965,8 +1017,8 @@ def unpack_aux(ab, acc_rows):
     o += 16 * m
     ks, cs, fr = ab[o:o + m], ab[o + m:o + 2 * m], ab[o + 2 * m:o + 3 * m]
     o += 3 * m
-    sc = ab[o:o + 4]
-    o += 4
+    sc = ab[o:o + 5]
+    o += 5
     return Minv, acc_rows, aq_row, Bs, Es, Ers, ks, cs, fr, sc, ab[o:o + 2 * n + 48 + m]
 
 

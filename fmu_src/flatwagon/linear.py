@@ -149,7 +149,7 @@ def linearise(model=None, track: TrackInput | None = None, friction: str = "stuc
     scale_q, scale_v = max(1.0, np.abs(Jq).max()), max(1.0, np.abs(Jv).max())
     if np.abs(Jq[:, X]).max() > 1e-9 * scale_q or np.abs(Jv[:, X]).max() > 1e-9 * scale_v:
         raise RuntimeError("forces depend on the longitudinal coordinate x: it cannot be condensed")
-    M, r = m.M, np.arange(1, m.n)     # x condensed
+    M, r = m.M, m.free     # x condensed; with an external track its held rail coordinates left out (a rail at rest)
     a = M[r, X] / M[X, X]                      # ẍ = (f_x − M_xr q̈_r)/M_xx
     M_r = M[np.ix_(r, r)] - np.outer(a, M[X, r])
     K_r = -(Jq[np.ix_(r, r)] - np.outer(a, Jq[X, r]))

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from . import kernels as kn
+from .contact_patch import hertz_stiffness
 from .parameters import Parameters
 from .topology import (N_THREE_PIECE, NC, SIDES, X, Y, Z, ROLL, YAW, PITCH, Layout, bogie_yaw, bolster_roll, frame_pitch,
                        frame_z, rail_y, tilt_terms, wheelset_roll, wheelset_y, wheelset_yaw, wheelset_z)
@@ -40,7 +41,12 @@ class TrackInput:
     FIELDS = (("curvature", 0, (4,), 4, 0.02), ("superelevation", 4, (4,), 4, 0.25),
               ("eta_v", 8, (4, 2), 8, 0.05), ("eta_h", 16, (4, 2), 8, 0.05),
               ("eta_v_rate", 24, (4, 2), 8, 50.0), ("eta_h_rate", 32, (4, 2), 8, 50.0))
-    LIMITS = np.concatenate([np.full(size, lim) for _, _, _, size, lim in FIELDS])
+    # an external track's rail at the contact points (kernels.external_rail), after the 24
+    # track inputs: displacement up and its rate, displacement left and its rate (m, m/s);
+    # their limits follow the 40 of the layout in LIMITS
+    RAIL_FIELDS = (("rail.z", 40, (4, 2), 8, 0.05), ("rail.vz", 48, (4, 2), 8, 50.0),
+                   ("rail.y", 56, (4, 2), 8, 0.05), ("rail.vy", 64, (4, 2), 8, 50.0))
+    LIMITS = np.concatenate([np.full(size, lim) for _, _, _, size, lim in FIELDS + RAIL_FIELDS])
 
     def __init__(self, curvature=None, superelevation=None, eta_v=None, eta_h=None,
                  eta_v_rate=None, eta_h_rate=None, values=None, rates_given=None):
@@ -67,9 +73,17 @@ class TrackInput:
         return v[0:8], v[8:16], v[16:24], v[24:32], v[32:40]
 
     @classmethod
+    def external(cls, values) -> "TrackInput":
+        """The inputs held with an external track from its 56 values (kernels.external_rail: the
+        24 track inputs, then the rail's z, vz, y, vy at the eight wheels)."""
+        track = cls(rates_given=True)
+        kn.external_rail(np.asarray(values, float).reshape(kn.N_EXTERNAL_INPUTS), track.values)
+        return track
+
+    @classmethod
     def describe(cls, k: int, value: float) -> str:
-        """The message for an input refused at index k of the flat layout."""
-        for name, start, shape, size, lim in cls.FIELDS:
+        """The message for an input refused at index k of the flat layout (the rail's from 40 on)."""
+        for name, start, shape, size, lim in cls.FIELDS + cls.RAIL_FIELDS:
             if start <= k < start + size:
                 idx = np.unravel_index(k - start, shape)   # the FMU's names: eta_v[2].left
                 label = f"{name}[{idx[0] + 1}]" + (f".{('left', 'right')[idx[1]]}" if len(shape) == 2 else "")
@@ -96,6 +110,9 @@ class WagonModel:
         self.speed = v = p["speed"]
         g = p["gravity"]
         self.M = self._mass_matrix()
+        # coordinates no body moves with (the rail masses with an external track): held at zero
+        self.held = np.flatnonzero(~self.M.any(axis=1))
+        self.free = np.setdiff1d(np.arange(1, self.n), self.held)   # what an equilibrium solves for
         # linear elements: Δ = B q + E c, S = kΔ + βΔ̇ + dry friction
         self.element_names = [e.name for e in lay.elements]
         B = np.zeros((len(lay.elements), self.n))
@@ -164,11 +181,18 @@ class WagonModel:
         cp[kn.CP_B2] = p["wheel.half_contact_spacing"]
         cp[kn.CP_R] = p["wheel.radius"]
         cp[kn.CP_V] = v
-        cp[kn.CP_KZ] = p["track.stiffness_z"]
-        cp[kn.CP_CZ] = p["track.dissipation"] * p["track.stiffness_z"]
+        if lay.external_track:
+            # the wheel on the external rail: Hertz's normal stiffness at the mean static wheel
+            # load, A from the wheel's rolling radius, B from the rail's crown (a conical tread
+            # is straight across); no damping, the rail's inertia and the track's with the track model
+            cp[kn.CP_KZ] = self.hertz_stiffness()
+            cp[kn.CP_RAIL_VELOCITY] = 1.0
+        else:
+            cp[kn.CP_KZ] = p["track.stiffness_z"]
+            cp[kn.CP_CZ] = p["track.dissipation"] * p["track.stiffness_z"]
+            cp[kn.CP_APZ] = p["track.inertia_z"]
         cp[kn.CP_FFR] = p["contact.friction"]
         cp[kn.CP_CREEP] = p["contact.creep_scale"]
-        cp[kn.CP_APZ] = p["track.inertia_z"]
         cp[kn.CP_CLIMB] = p["wheel.flange_height"]
         cp[kn.CP_SB_GAP] = p["side_bearer.gap"]
         cp[kn.CP_SB_K] = p["side_bearer.stiffness"]
@@ -211,7 +235,9 @@ class WagonModel:
         self.K = self.K_el + self.K_geometric
         self.Pc = self.Pc + Pc_tilt
         self._pack()
-        self.Minv = np.linalg.inv(self.M)
+        self.Minv = np.zeros((self.n, self.n))    # M⁻¹ of the coordinates with mass, zero rows of the held
+        moving = np.setdiff1d(np.arange(self.n), self.held)
+        self.Minv[np.ix_(moving, moving)] = np.linalg.inv(self.M[np.ix_(moving, moving)])
 
     # -- assembly helpers ------------------------------------------------------------------
     def _mass_matrix(self):
@@ -223,9 +249,10 @@ class WagonModel:
             M += J.T @ (diag[:, None] * J)
         # wheelset spin φ_k = x/r (eq. 8) with the spin inertia I_yk (departure 4)
         M[X, X] += 4 * p["wheelset.inertia_y"] / p["wheel.radius"] ** 2
-        # vertical rail inertia a_pz through constraint (10) (departure 6): ẅ ≈ −(z̈_k + s b₂ θ̈_k)
+        # vertical rail inertia a_pz through constraint (10) (departure 6): ẅ ≈ −(z̈_k + s b₂ θ̈_k);
+        # an external track has it
         b2 = p["wheel.half_contact_spacing"]
-        for w in range(4):
+        for w in range(0 if lay.external_track else 4):
             for j in range(2):
                 e = np.zeros(self.n)
                 e[wheelset_z(w)] = 1.0
@@ -354,7 +381,7 @@ class WagonModel:
 
     def _settle(self, q, q0, track, tol, max_iter):
         """Newton from q: without a start q0 the vertical coordinates first, then all of them."""
-        for free in ([VERTICAL] if q0 is None else []) + [np.arange(1, self.n)]:
+        for free in ([VERTICAL] if q0 is None else []) + [self.free]:
             try:
                 q = self._newton(q, free, track, tol, max_iter)
             except NoEquilibrium as exc:
@@ -393,7 +420,7 @@ class WagonModel:
         past it, so that the next step sees the new contact state, and τ drops to tau_kink
         (s): there Newton's steps can point back across the kink from both sides (a body tipped
         on its plate's edge has a negative roll stiffness) and cycle, the relaxation does not."""
-        free = np.arange(1, self.n)
+        free = self.free
         v0 = np.zeros(self.n)
         scale = max(1.0, np.max(np.abs(self.f0)))
         mass = self.M[np.ix_(free, free)]
@@ -492,6 +519,14 @@ class WagonModel:
     def total_mass(self):
         """Mass of everything that rides on the rails (kg)."""
         return sum(b.mass for b in self.layout.bodies if b.feels_transport)
+
+    def hertz_stiffness(self):
+        """Normal stiffness (N/m) of the wheel on the rail at the mean static wheel load (Hertz,
+        contact_patch): relative curvatures A = 1/(2r) along the track (the wheel's rolling
+        radius), B = 1/(2R_r) across (the rail's crown; a conical tread is straight across)."""
+        p = self.params
+        load = self.total_mass() * p["gravity"] / 8
+        return hertz_stiffness(load, 0.5 / p["wheel.radius"], 0.5 / p["contact.rail_crown_radius"])
 
 
 _ELIMINATION = {}      # structural pattern -> (order, nb_ptr, nb_idx)

@@ -220,6 +220,13 @@ TABLE: tuple[Parameter, ...] = (
     _p("track.inertia_z", "a_pz", "kg", 500, "E", 0, 1e4, "vertical inertial track coefficient"),
     _p("track.inertia_y", "a_py", "kg", 200, "E", 0, 1e4, "lateral inertial track coefficient"),
     _p("track.rail_mass", "m_p", "kg", 150, "E", 10, 10000, "lateral rail mass under one wheel"),
+    _p("track.model", "", "1", 0, "N", 0, 1,
+       "track model: 0 internal (the rail masses and track springs above), 1 external (a track model "
+       "coupled through the rail.* inputs and outputs; the wheel meets its rail through the Hertz "
+       "contact stiffness, docs/fmu.md)"),
+    _p("contact.rail_crown_radius", "R_r", "m", 0.3, "S", 0.05, 2.0,
+       "transverse radius of the rail head's running surface (R65, GOST R 51685: 300 mm), for the "
+       "Hertz contact stiffness of the external track"),
     # numerics
     _p("solver.step", "", "s", 5e-4, "N", 1e-6, 5e-3, "internal integration step"),
     _p("solver.jacobian_reuse", "", "1", 4, "N", 1, 1000,

@@ -101,7 +101,7 @@ class Simulator:
         self.inputs = np.zeros(40)
         self._previous = np.zeros(40)
         self._t_inputs = np.zeros(1)
-        self._given = np.zeros(40)    # the values set_input_values was given
+        self._given = np.zeros(kn.N_EXTERNAL_INPUTS)    # the values set_input_values was given
         self.out = np.empty(kn.N_OUTPUTS)
         self._q, self._v = np.zeros(self.model.n), np.zeros(self.model.n)
         self._slip, self._filters = np.zeros(len(self.model.friction_rows)), np.zeros(kn.N_FILTER)
@@ -151,11 +151,12 @@ class Simulator:
         self.set_input_values(track.values if track.rates_given else track.values[:24])
 
     def set_input_values(self, values):
-        """As set_inputs, from 24 values (curvature[4], superelevation[4], eta_v 4×2, eta_h 4×2; wheelset-major, left then right)
-        or 40 (and eta_v_rate, eta_h_rate) in the TrackInput layout."""
+        """As set_inputs, from 24 values (curvature[4], superelevation[4], eta_v 4×2, eta_h 4×2; wheelset-major, left then right),
+        40 (and eta_v_rate, eta_h_rate) in the TrackInput layout, or 56 with an external track (the 24, then
+        the rail's z, vz, y, vy at the wheels: TrackInput.external)."""
         n = len(values)
-        if n != 24 and n != 40:
-            raise InputError(f"set_input_values takes 24 or 40 track input values, not {n}")
+        if n not in (24, 40, kn.N_EXTERNAL_INPUTS):
+            raise InputError(f"set_input_values takes 24, 40 or {kn.N_EXTERNAL_INPUTS} track input values, not {n}")
         given = self._given
         given[:n] = values
         bad = self._accept(n, self._table_address)
@@ -164,9 +165,14 @@ class Simulator:
         self._inputs_new = True
 
     def _refusal(self, values, bad):
-        """The message for input `bad` (index in the 40-value layout) of `values` refused."""
-        value = float(values[bad]) if bad < len(values) else float(
-            (values[8 + bad - 24] - self.inputs[8 + bad - 24]) / (self.t - self._t_inputs[0]))
+        """The message for input `bad` (index in the 40-value layout, an external rail's from 40
+        on: kernels.accept_inputs) of `values` refused."""
+        if bad >= 40:
+            value = float(values[bad - 16])
+        elif bad < len(values):
+            value = float(values[bad])
+        else:
+            value = float((values[8 + bad - 24] - self.inputs[8 + bad - 24]) / (self.t - self._t_inputs[0]))
         return TrackInput.describe(bad, value)
 
     def advance(self, t_end: float):
@@ -334,7 +340,9 @@ OUTPUT_NAMES = (["body.x", "body.y", "body.z", "body.roll", "body.pitch", "body.
                 + ["safety.derailment_coefficient", "safety.max_YQ"]
                 + [f"body.{name}_bogie[{i}]" for i in range(1, 3) for name in ("ay", "az")]
                 + [f"wheelset.frame_force[{w}]" for w in range(1, 5)]
-                + ["body.ay_filtered", "body.az_filtered"])
+                + ["body.ay_filtered", "body.az_filtered"]
+                + [f"rail.{name}[{w}].{j}" for name in ("Q", "Y") for w in range(1, 5) for j in ("left", "right")]
+                + [f"wheelset.s[{w}]" for w in range(1, 5)])
 assert len(OUTPUT_NAMES) == kn.N_OUTPUTS
 
 
@@ -359,7 +367,8 @@ def output_aux(model: WagonModel):
                           padded(model.B[rows]).ravel(), model.E[rows].ravel(),
                           (model.E @ model.c_rate)[rows].ravel(), model.k_el[rows], model.c_el[rows],
                           [float(friction.get(r, -1)) for r in rows],
-                          [model.speed, p["gravity"], (tb - f) / (1 + f * tb), p["wagon.half_base"]],
+                          [model.speed, p["gravity"], (tb - f) / (1 + f * tb), p["wagon.half_base"],
+                           p["bogie.half_wheelbase"]],
                           np.zeros(2 * kn.N_Q + 48 + kn.N_REPORTED)])
     assert buf.size == kn.AUX_SIZE and acc_rows.size == kn.N_ACC_ROWS
     return buf, acc_rows

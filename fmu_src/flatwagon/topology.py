@@ -20,7 +20,10 @@ Symbols of the paper and the indices used here (i bogie 1 front / 2 rear, m whee
     22..25  y_kim     wheelset lateral w
     26..29  z_kim     wheelset vertical w
     30..33  θ_kim     wheelset roll w
-    34..41  y_pimj    lateral rail mass under wheel (w, j), index 34 + 2(w-1) + (j-1)
+    34..41  y_pimj    lateral rail mass under wheel (w, j), index 34 + 2(w-1) + (j-1); with an
+                      external track (track.model = 1) no body moves with it: the coordinate
+                      has no mass and is held at zero (kernels.held_rows), the rail's motion
+                      coming from the track model through the contact's rail inputs
     42, 43  θ_bl,i    bolster roll i (the body rocks on its centre plate; not in the paper)
     44..47  ψ_kim     wheelset yaw w, three-piece bogie only (bogie.model = 1): the wheelset
                       yaws in its pedestals instead of with the bolster (eq. 9)
@@ -182,6 +185,9 @@ class Layout:
         if p["bogie.model"] not in (0.0, 1.0):
             raise ParameterError(f"bogie.model = {p['bogie.model']!r} must be 0 (the paper's) or 1 (three-piece)")
         self.three_piece = p["bogie.model"] == 1.0
+        if p["track.model"] not in (0.0, 1.0):
+            raise ParameterError(f"track.model = {p['track.model']!r} must be 0 (internal track) or 1 (external)")
+        self.external_track = p["track.model"] == 1.0
         self.n = n = N_THREE_PIECE if self.three_piece else N
         self.coordinate_names = THREE_PIECE_NAMES if self.three_piece else COORDINATE_NAMES
         l, l1, b, b2 = (p["wagon.half_base"], p["bogie.half_wheelbase"],
@@ -320,9 +326,10 @@ class Layout:
             self.wheelsets.append(ws)
             bodies.append(ws)
 
-        # lateral rail masses (eq. 49): m_p + a_py, no transport, no gravity (the track carries it)
+        # lateral rail masses (eq. 49): m_p + a_py, no transport, no gravity (the track carries it);
+        # none with an external track
         self.rails = [[None, None] for _ in range(4)]
-        for w in range(4):
+        for w in range(0 if self.external_track else 4):
             for j in range(2):
                 m = Motion.zero(n)
                 m.J[Y, rail_y(w, j)] = 1.0
@@ -418,7 +425,7 @@ class Layout:
                                        p["pedestal.damping"], 0.0, p["pedestal.preslip_stiffness"],
                                        p["pedestal.friction_coefficient"], (f"axlebox_z[{w + 1},{j + 1}]",),
                                        clearance=p["pedestal.clearance"], stop=p["pedestal.stop_stiffness"]))
-            for j in range(2):
+            for j in range(0 if self.external_track else 2):
                 rl = self.rails[w][j]
                 els.append(Element(f"rail_y[{w + 1},{j + 1}]", Y, rl, None, rl.position, st,
                                    p["track.stiffness_y"], chi * p["track.stiffness_y"], 0.0, 0.0))

@@ -79,7 +79,16 @@ INPUTS = ([(f"track.curvature[{w}]", "1/m", 0.02, f"track curvature at wheelset 
           + [(f"track.eta_v[{w}].{j}", "m", 0.05, f"vertical irregularity under wheel {w} {j}")
              for w in W for j in J]
           + [(f"track.eta_h[{w}].{j}", "m", 0.05, f"lateral irregularity under wheel {w} {j}")
+             for w in W for j in J]
+          # an external track's rail at the contact point (track.model = 1; ignored otherwise),
+          # in the order of the model's 56 inputs (TrackInput.external)
+          + [(f"rail.{q}[{w}].{j}", u, lim, f"{d} at the contact point of wheel {w} {j} (external track)")
+             for q, u, lim, d in (("z", "m", 0.05, "rail vertical displacement (up)"),
+                                  ("vz", "m/s", 50.0, "rail vertical velocity (up)"),
+                                  ("y", "m", 0.05, "rail lateral displacement (left)"),
+                                  ("vy", "m/s", 50.0, "rail lateral velocity (left)"))
              for w in W for j in J])
+N_TRACK_IN = 24     # the inputs the internal track takes: curvature, superelevation, irregularities
 
 OUTPUTS = ([("body.x", "m", "body longitudinal displacement in the track frame"),
             ("body.y", "m", "body lateral displacement in the track frame"),
@@ -109,7 +118,12 @@ OUTPUTS = ([("body.x", "m", "body longitudinal displacement in the track frame")
            + [(f"wheelset.frame_force[{w}]", "N", f"frame force: lateral force of wheelset {w} on the bogie frame "
                "through its axle boxes (positive to the left)") for w in W]
            + [("body.ay_filtered", "m/s2", "body.ay band-limited to 0-20 Hz (two first-order low-pass stages, -3 dB at 20 Hz)"),
-              ("body.az_filtered", "m/s2", "body.az band-limited to 0-20 Hz (two first-order low-pass stages, -3 dB at 20 Hz)")])
+              ("body.az_filtered", "m/s2", "body.az band-limited to 0-20 Hz (two first-order low-pass stages, -3 dB at 20 Hz)")]
+           + [(f"rail.{q}[{w}].{j}", "N", f"{d}, wheel {w} {j} (for a track model)") for q, d in
+              (("Q", "vertical force of the wheel on the rail (positive downward; = wheel.Q)"),
+               ("Y", "lateral force of the wheel on the rail (positive to the left; = -wheel.Y)"))
+              for w in W for j in J]
+           + [(f"wheelset.s[{w}]", "m", f"track position of wheelset {w} (its contact points)") for w in W])
 
 # SI base-unit exponents of every unit used (FMI 2.0 BaseUnit attributes), and display units
 UNITS = {
@@ -401,8 +415,14 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._mode = FAILED_INIT
         self._error(f"{self._failure}; the FMU cannot run with these values")
 
+    def _external(self):
+        """Whether the wheels run on an external track (track.model = 1, fixed after initialisation)."""
+        return self._values[OUT_HI + self._param_names.index("track.model")] == 1.0
+
     def _track(self):
-        return self._pkg.TrackInput(values=np.concatenate([self._values[0:N_IN], NO_RATES]))
+        if self._external():
+            return self._pkg.TrackInput.external(self._values[0:N_IN])
+        return self._pkg.TrackInput(values=np.concatenate([self._values[0:N_TRACK_IN], NO_RATES]))
 
     def do_step(self, current_time, step_size):
         # The status bridge takes the step itself (the same compiled call as `take`) while
@@ -466,7 +486,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         if self._sim is None or self._failure is not None or self._mode != RUNNING:
             self._stepper = None
             return
-        self._stepper = self._sim_mod.SharedStep(self._sim, self._values, N_IN, self._out_index, OUT_LO,
+        n_in = N_IN if self._external() else N_TRACK_IN     # the rail inputs only with an external track
+        self._stepper = self._sim_mod.SharedStep(self._sim, self._values, n_in, self._out_index, OUT_LO,
                                                  self._flags, self._step_table, self._t0, self._max_step())
         self._flags[ARMED] = 1
 

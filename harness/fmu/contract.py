@@ -27,10 +27,16 @@ def _contract() -> dict[str, tuple[str, str]]:
             c[f"wheel.Q[{w}].{side}"] = ("output", "N")
             c[f"wheel.Y[{w}].{side}"] = ("output", "N")
             c[f"wheel.YQ[{w}].{side}"] = ("output", "1")
+            # an external track's rail (track.model = 1) and what the wheel puts on it
+            for q, unit in (("z", "m"), ("vz", "m/s"), ("y", "m"), ("vy", "m/s")):
+                c[f"rail.{q}[{w}].{side}"] = ("input", unit)
+            c[f"rail.Q[{w}].{side}"] = ("output", "N")
+            c[f"rail.Y[{w}].{side}"] = ("output", "N")
         c[f"wheelset.y[{w}]"] = ("output", "m")
         c[f"wheelset.yaw[{w}]"] = ("output", "rad")
         c[f"wheelset.roll[{w}]"] = ("output", "rad")
         c[f"wheelset.frame_force[{w}]"] = ("output", "N")
+        c[f"wheelset.s[{w}]"] = ("output", "m")
     for i in BOGIES:
         c[f"bogie.yaw[{i}]"] = ("output", "rad")
         c[f"sideframe.yaw[{i}]"] = ("output", "rad")
@@ -46,7 +52,7 @@ def _contract() -> dict[str, tuple[str, str]]:
         c[name] = ("output", unit)
     for name, unit in (("speed", "m/s"), ("cargo.mass", "kg"), ("cargo.shift_x", "m"), ("cargo.shift_y", "m"),
                        ("cargo.height", "m"), ("wheel.conicity", "1"), ("contact.friction", "1"),
-                       ("solver.step", "s")):
+                       ("solver.step", "s"), ("track.model", "1"), ("contact.rail_crown_radius", "m")):
         c[name] = ("parameter", unit)
     return c
 

@@ -1,0 +1,127 @@
+"""LumpedTrack: exactly the internal track of the wagon model as a track model of its own.
+
+Per wheel (w, j), in wheel order 2w + j as in flextrack.py, the elements the wagon has inside
+with track.model = 0 (eqs. 31, 32, 49): a vertical rail mass a_pz on the track spring k_z and
+dashpot χ·k_z, and a lateral rail mass m_p + a_py on k_y and χ·k_y, each to the ground.
+Coupled to the wagon with an external track (track.model = 1), the pair is the internal
+model with Hertz's contact stiffness in series with k_z (docs/fmu.md): the co-simulation's
+check against the monolithic run (tests/test_cosimulation.py).
+
+The step API is FlexTrack's (set_static, advance, motion; positions are taken and ignored:
+the rail masses travel with their wheels). Each mass is integrated exactly under the force
+held over a call (zero-order hold, as a Co-Simulation master holds it): the state (x, ẋ, 1)
+advances by the exponential of its linear system, so the coupling is the only error.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .flextrack import N_WHEELS, N_WHEELSETS
+from .parameters import BY_NAME as WAGON_PARAMETERS
+from .parameters import ParameterError, _p
+
+# the wagon's own track parameters, same names, defaults and ranges
+TABLE = tuple(WAGON_PARAMETERS[name] for name in ("track.stiffness_z", "track.stiffness_y", "track.dissipation",
+                                                  "track.inertia_z", "track.inertia_y", "track.rail_mass")) + (
+    _p("coupling.contact_stiffness", "", "N/m", 0.0, "N", 0.0, 1e11,
+       "the wheel's normal contact stiffness, treated implicitly over a communication step: the held "
+       "wheel force follows the rail's own vertical displacement with it from the displacement the "
+       "wagon held when it computed the force (the wheel held where it was); 0: the force held. Any value converges to the same coupled solution as the step shrinks; "
+       "the wagon's Hertz stiffness (FlatWagon's hertz_stiffness) makes the coupling stable at far longer "
+       "steps (docs/ssp.md)"),)
+BY_NAME = {p.name: p for p in TABLE}
+
+
+def lumpedtrack_parameters(values: dict | None = None) -> dict[str, float]:
+    """The defaults updated by `values` (dotted names), every value checked against its range."""
+    values = dict(values or {})
+    unknown = sorted(set(values) - set(BY_NAME))
+    if unknown:
+        raise ParameterError(f"unknown LumpedTrack parameter(s) {', '.join(unknown)}; known: {', '.join(BY_NAME)}")
+    out = {p.name: p.check(values.get(p.name, p.default)) for p in TABLE}
+    if out["track.inertia_z"] <= 0.0:
+        raise ParameterError(f"track.inertia_z = {out['track.inertia_z']!r} kg: LumpedTrack needs a vertical rail "
+                             f"mass > 0 (allowed (0, {BY_NAME['track.inertia_z'].maximum:g}] kg); the wagon's "
+                             "internal track may do without it, a track behind a contact spring may not")
+    return out
+
+
+def held_force_propagator(mass, damping, stiffness, h):
+    """The 3×3 exponential of h·[[0, 1, 0], [−k/m, −c/m, 1/m], [0, 0, 0]]: (x, ẋ, F) at t + h
+    from (x, ẋ, F) at t for m ẍ + c ẋ + k x = F with F held. Scaling and squaring of the
+    Taylor series (the scaled matrix's norm below 1/2, 20 terms: exact to rounding)."""
+    A = h * np.array([[0.0, 1.0, 0.0], [-stiffness / mass, -damping / mass, 1.0 / mass], [0.0, 0.0, 0.0]])
+    squarings = max(0, int(math.ceil(math.log2(max(np.abs(A).sum(axis=1).max(), 1e-300) / 0.5))))
+    A = A / 2.0 ** squarings
+    term, E = np.eye(3), np.eye(3)
+    for k in range(1, 21):
+        term = term @ A / k
+        E = E + term
+    for _ in range(squarings):
+        E = E @ E
+    return E
+
+
+class LumpedTrack:
+    """The internal track's rail masses and springs per wheel; FlexTrack's step API.
+
+    Displacements from the unloaded track: z up, y left (m); inputs per wheel Q (N, the wheel's
+    vertical force on the rail, positive downward) and Y (N, its lateral force, positive left)."""
+
+    def __init__(self, values: dict | None = None):
+        self.params = p = lumpedtrack_parameters(values)
+        chi = p["track.dissipation"]
+        # (mass, damping, stiffness) of the vertical and the lateral rail mass of a wheel
+        self.contact = p["coupling.contact_stiffness"]
+        self.vertical = (p["track.inertia_z"], chi * p["track.stiffness_z"], p["track.stiffness_z"] + self.contact)
+        self.lateral = (p["track.rail_mass"] + p["track.inertia_y"], chi * p["track.stiffness_y"],
+                        p["track.stiffness_y"])
+        self.z, self.dz, self.y, self.dy = (np.zeros(N_WHEELS) for _ in range(4))
+        # the rail's displacement at the last communication point but one: what the wagon held
+        # over its last step, when it computed the force it hands over now (no direct feedthrough)
+        self._z_held = np.zeros(N_WHEELS)
+        self.t = 0.0
+        self._propagators: dict = {}
+
+    def _forces(self, positions, Q, Y):
+        positions, Q, Y = (np.asarray(a, float) for a in (positions, Q, Y))
+        if positions.shape != (N_WHEELSETS,) or Q.shape != (N_WHEELS,) or Y.shape != (N_WHEELS,):
+            raise ValueError(f"LumpedTrack needs 4 wheelset positions and 8 wheel forces Q and Y; got shapes "
+                             f"{positions.shape}, {Q.shape}, {Y.shape}")
+        for name, f in (("Q", Q), ("Y", Y)):
+            if not np.all(np.isfinite(f)):
+                raise ValueError(f"wheel force {name} = {f.tolist()} is not finite")
+        return -Q, Y     # on the vertical mass (up) and on the lateral one (left)
+
+    def set_static(self, positions, Q, Y):
+        """Static equilibrium under the wheel forces, at rest."""
+        Fz, Fy = self._forces(positions, Q, Y)
+        self.z, self.y = Fz / (self.vertical[2] - self.contact), Fy / self.lateral[2]
+        self.dz, self.dy = np.zeros(N_WHEELS), np.zeros(N_WHEELS)
+        self._z_held = self.z.copy()
+
+    def advance(self, t_end, positions, Q, Y):
+        """From self.t to t_end (s) with the wheel forces held."""
+        interval = t_end - self.t
+        if not (math.isfinite(interval) and interval >= 0):
+            raise ValueError(f"advance: t_end = {t_end!r} s must be finite and not before t = {self.t!r} s")
+        Fz, Fy = self._forces(positions, Q, Y)
+        Fz = Fz + self.contact * self._z_held     # −Q − k_c (z − z_held): k_c is in the vertical stiffness
+        self._z_held = self.z.copy()
+        if interval > 0:
+            key = round(interval, 15)
+            if key not in self._propagators:
+                self._propagators[key] = tuple(held_force_propagator(*dof, interval)
+                                               for dof in (self.vertical, self.lateral))
+            Ez, Ey = self._propagators[key]
+            self.z, self.dz = (Ez[0, 0] * self.z + Ez[0, 1] * self.dz + Ez[0, 2] * Fz,
+                               Ez[1, 0] * self.z + Ez[1, 1] * self.dz + Ez[1, 2] * Fz)
+            self.y, self.dy = (Ey[0, 0] * self.y + Ey[0, 1] * self.dy + Ey[0, 2] * Fy,
+                               Ey[1, 0] * self.y + Ey[1, 1] * self.dy + Ey[1, 2] * Fy)
+        self.t = t_end
+
+    def motion(self, positions):
+        """(z, dz, y, dy) of the rail at the eight wheels (m, m/s)."""
+        return self.z.copy(), self.dz.copy(), self.y.copy(), self.dy.copy()
