@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexTrack" guid="9bf378b6-fdb9-11f1-ae62-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T03:41:45+00:00" variableNamingConvention="structured" description="Two R65 rails on discrete pad-sleeper-ballast supports (Euler-Bernoulli beams, Newmark): wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexTrack" guid="ec48bb06-fdc7-11f1-9481-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T05:24:15+00:00" variableNamingConvention="structured" description="Two R65 rails on discrete pad-sleeper-ballast supports (Euler-Bernoulli beams, Newmark): wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="FlexTrack" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1">
@@ -257,6 +257,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="70" description="Newmark time step (the largest; a call's interval is split evenly) [[1e-06, 0.01] s]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0005" />
+    </ScalarVariable>
+    <ScalarVariable name="coupling.contact_stiffness" valueReference="71" description="the wheel's normal contact stiffness, treated implicitly over a call: the held wheel load follows the rail's own vertical displacement at the wheel with it, from the displacement the wagon held when it computed the load (the wheel held where it was); 0: the load held. Any value converges to the same coupled solution as the step shrinks; the wagon's Hertz stiffness keeps the coupling stable at far longer steps (docs/ssp.md) [[0, 1e+11] N/m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="0" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

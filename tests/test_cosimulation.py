@@ -8,12 +8,13 @@ from flatwagon.lumpedtrack import LumpedTrack, held_force_propagator
 from flatwagon.model import TrackInput, WagonModel
 from flatwagon.parameters import ParameterError, Parameters
 from flatwagon.scenario import BUILTIN_SHIFT, run
-from flatwagon.simulator import Simulator
+from flatwagon.simulator import OUTPUT_NAMES, Simulator
 from flatwagon.track import Track, TrackLayout
 
 SOLVER_STEP = 2.5e-5     # the finest communication step: every run takes the same solver steps
 STEPS = (1e-4, 5e-5, 2.5e-5)
 WHEELS = [f"[{w}].{j}" for w in range(1, 5) for j in ("left", "right")]
+OUTPUT_INDEX = {name: k for k, name in enumerate(OUTPUT_NAMES)}
 
 
 def paper_curve():
@@ -124,3 +125,74 @@ def test_cosimulation_converges_at_first_order_to_the_internal_track(curve_runs,
     print(f"{name}: differences {d1:.3g}, {d2:.3g} -> order {order:.2f}; limit vs internal {gap:.2%} of {span:.3g}")
     assert 0.7 < order < 1.6
     assert gap < 0.015
+
+
+@pytest.fixture(scope="module")
+def steady_curving():
+    """Steady curving on R = 600 m with 100 mm cant at 80 km/h: the coupled static equilibrium of
+    the wagon on FlexTrack, and the internal-track equilibrium on the same curve inputs."""
+    from flatwagon.flextrack import FlexTrack
+    track = Track(TrackLayout([("curve", 300.0, 600.0, 0.1)], start=-20.0))
+    flex = FlexTrack({"segment.start": -40.0, "segment.length": 80.0})
+    coupled = CoupledWagon(Parameters({**BUILTIN_SHIFT, "track.model": 1}), track, flex)
+    inputs = track.inputs(0.0, coupled.sim.model.layout.wheelset_x, coupled.sim.model.speed)
+    return coupled, flex, inputs
+
+
+def _forces(outputs):
+    return (np.array([outputs[f"wheel.Q{x}"] for x in WHEELS]), np.array([outputs[f"wheel.Y{x}"] for x in WHEELS]))
+
+
+def test_steady_curving_on_flextrack_differs_from_the_internal_track_by_its_stiffness(steady_curving):
+    """FlatWagon on FlexTrack against the internal track in steady curving. The lateral forces sum
+    to the same total (they balance the body forces of the same curve, whatever the track). The
+    wheel loads differ where the track's stiffness differs: FlexTrack's point stiffness under
+    the wagon's wheels, Q/|z_rail| ≈ 60 MN/m, in series with Hertz's 1.45 GN/m, against k_z =
+    70 MN/m; the four-wheelset wagon is statically indeterminate on its springs and the track,
+    so its wheel loads follow the track's stiffness. With the internal track's k_z set to that
+    series stiffness (and k_y to FlexTrack's mean lateral point stiffness) the wheel loads agree
+    to a tenth of the difference. The guiding forces differ by less than 2 % of the largest:
+    FlexTrack's rails bend laterally as continuous beams under both wheelsets of a bogie
+    (point stiffness 33-43 MN/m from wheel to wheel), where the internal track has one
+    independent 30 MN/m spring per wheel."""
+    coupled, flex, inputs = steady_curving
+    Q, Y = _forces(coupled.sim.outputs())
+    z, _, y, _ = flex.motion(coupled.sim.out[[OUTPUT_INDEX[f"wheelset.s[{w}]"] for w in range(1, 5)]])
+    internal = Simulator(Parameters(BUILTIN_SHIFT), inputs)
+    Qi, Yi = _forces(internal.outputs())
+    kz = Q / np.abs(z)
+    ky = np.abs(Y) / np.abs(y)
+    hertz = coupled.sim.model.hertz_stiffness()
+    series = kz.mean() * hertz / (kz.mean() + hertz)
+    matched = Simulator(Parameters({**BUILTIN_SHIFT, "track.stiffness_z": series,
+                                    "track.stiffness_y": ky.mean()}), inputs)
+    Qm, _ = _forces(matched.outputs())
+    static = coupled.weight / 8
+    print(f"FlexTrack point stiffness {kz.min() / 1e6:.1f}-{kz.max() / 1e6:.1f} MN/m vertical, "
+          f"{ky.min() / 1e6:.1f}-{ky.max() / 1e6:.1f} lateral; wheel loads vs internal {np.abs(Q - Qi).max():.0f} N, "
+          f"vs matched stiffness {np.abs(Q - Qm).max():.0f} N; guiding forces {np.abs(Y - Yi).max():.0f} N "
+          f"of {np.abs(Y).max():.0f} N")
+    assert 50e6 < kz.min() and kz.max() < 70e6
+    assert Y.sum() == pytest.approx(Yi.sum(), rel=1e-6)
+    assert Q.sum() == pytest.approx(Qi.sum(), rel=1e-9)
+    assert np.abs(Q - Qi).max() > 1e-3 * static            # the stiffness shows
+    assert np.abs(Q - Qm).max() < 0.1 * np.abs(Q - Qi).max()
+    assert np.abs(Y - Yi).max() < 0.02 * np.abs(Y).max()
+
+
+@pytest.mark.parametrize("contact, step, stable", [(0.0, 1e-4, False), ("hertz", 2e-4, True)])
+def test_flextrack_coupling_needs_the_contact_stiffness_on_its_side(contact, step, stable):
+    """The stability condition of the exchange (docs/ssp.md): FlexTrack holding the wheel load
+    over a step sees the 1.45 GN/m Hertz spring explicitly, against a rail element of a few kg:
+    the run on the irregular track diverges within 0.1 s at H = 0.1 ms. Treating the contact
+    spring implicitly on its side (coupling.contact_stiffness = the wagon's Hertz stiffness,
+    from the rail displacement the wagon held) it runs at 0.2 ms."""
+    from flatwagon.flextrack import FlexTrack
+    from flatwagon.track import Irregularities
+    params = Parameters({**BUILTIN_SHIFT, "track.model": 1, "solver.step": 1e-4})
+    k_c = WagonModel(params).hertz_stiffness() if contact == "hertz" else contact
+    layout = TrackLayout([("tangent", 100.0)], start=-20.0)
+    flex = FlexTrack({"segment.start": -30.0, "segment.length": 60.0, "solver.step": step,
+                      "coupling.contact_stiffness": k_c})
+    result = coupled_run(params, Track(layout, Irregularities(layout.length, "low", 1)), flex, 0.1, step, 0.01)
+    assert (result.error is None) == stable, result.error

@@ -181,7 +181,8 @@ def test_every_model_parameter_is_an_fmu_parameter_with_unit_and_range(md):
 def test_inputs_outputs_and_structure(md, fmu_path):
     inputs = [v for v in md.modelVariables if v.causality == "input"]
     outputs = [v for v in md.modelVariables if v.causality == "output"]
-    assert len(inputs) == 24 and all(float(v.start) == 0.0 and v.unit for v in inputs)
+    # the 24 track inputs and an external track's rail motion at the eight wheels (4 × 8)
+    assert len(inputs) == 24 + 32 and all(float(v.start) == 0.0 and v.unit for v in inputs)
     assert sorted(v.name for v in outputs) == sorted(OUTPUT_NAMES)
     assert all(v.unit and v.variability == "continuous" for v in outputs)
     root = ET.fromstring(__import__("zipfile").ZipFile(fmu_path).read("modelDescription.xml"))
@@ -236,6 +237,38 @@ def test_fmu_equals_native_simulator(md, unzipdir, vr, bogie):
         want.append(sim.output_vector())
     np.testing.assert_array_equal(got, np.array(want))
     assert np.ptp(got[:, OUTPUT_NAMES.index("wheel.Q[1].left")]) > 1e3      # the inputs did something
+
+
+def test_external_track_fmu_equals_native_simulator(md, unzipdir, vr):
+    """track.model = 1: the rail's motion set through the rail.* inputs, bit for bit as the
+    Simulator takes it (TrackInput.external, kernels.external_rail), and the outputs for the
+    track model: rail.Q = wheel.Q, rail.Y = -wheel.Y."""
+    n = 100
+    eta = irregularities(n)
+    r = irregularities(n, seed=4, amplitude=1e-3)
+    rail = np.hstack([r[:, :8], 5.0 * r[:, :8], r[:, 8:], 5.0 * r[:, 8:]])    # z, vz, y, vy (m, m/s)
+    names = ETA + [f"rail.{q}[{w}].{j}" for q in ("z", "vz", "y", "vy") for w in range(1, 5) for j in ("left", "right")]
+    values = np.hstack([eta, rail])
+    params = {"cargo.shift_y": 0.1, "track.model": 1}
+    fmu = make(md, unzipdir, vr, params, dict(zip(names, values[0])))
+    got = []
+    for k in range(n):
+        fmu.setReal([vr[x] for x in names], list(values[k]))
+        fmu.doStep(k * H, H)
+        got.append(fmu.getReal([vr[x] for x in OUTPUT_NAMES]))
+    close(fmu)
+    sim = Simulator(Parameters(params), TrackInput.external(np.concatenate([np.zeros(8), values[0]])))
+    want = []
+    for k in range(n):
+        sim.set_input_values(np.concatenate([np.zeros(8), values[k]]))
+        sim.advance(k * H + H)
+        want.append(sim.output_vector())
+    got = np.array(got)
+    np.testing.assert_array_equal(got, np.array(want))
+    out = {name: got[:, i] for i, name in enumerate(OUTPUT_NAMES)}
+    np.testing.assert_array_equal(out["rail.Q[2].right"], out["wheel.Q[2].right"])
+    np.testing.assert_array_equal(out["rail.Y[3].left"], -out["wheel.Y[3].left"])
+    assert np.ptp(out["wheel.Q[1].left"]) > 1e3
 
 
 def _python_slave(instance_name):

@@ -63,6 +63,12 @@ TABLE = (
        "closest approach of a wheel to a segment end (the deflection's decay length is a few metres)"),
     _p("mesh.elements_per_bay", "", "1", 2, "N", 1, 16, "beam elements per sleeper bay (integer)"),
     _p("solver.step", "h", "s", 5e-4, "N", 1e-6, 1e-2, "Newmark time step (the largest; a call's interval is split evenly)"),
+    _p("coupling.contact_stiffness", "k_c", "N/m", 0.0, "N", 0.0, 1e11,
+       "the wheel's normal contact stiffness, treated implicitly over a call: the held wheel load follows "
+       "the rail's own vertical displacement at the wheel with it, from the displacement the wagon held "
+       "when it computed the load (the wheel held where it was); 0: the load held. Any value converges "
+       "to the same coupled solution as the step shrinks; the wagon's Hertz stiffness keeps the coupling "
+       "stable at far longer steps (docs/ssp.md)"),
 )
 BY_NAME = {p.name: p for p in TABLE}
 
@@ -222,11 +228,40 @@ def load_jump(F_before, F, M_factor, a, tmp):
 
 
 @kernel
-def newmark_steps(n_steps, h, S_factor, Mb, Cb, F, u, v, a, rhs, tmp, tmp2):
+def contact_shapes(positions, x0, le, dof_w, dof_t, N, idx, val):
+    """idx, val (8×4): the dofs and Hermite weights of the vertical rail displacement at each wheel
+    (z_k = Σ val[k] u[idx[k]]): the contact springs' vectors U_k."""
+    n_el = dof_w.shape[1] - 1
+    for w in range(positions.shape[0]):
+        e, xi = locate(positions[w], x0, le, n_el)
+        hermite(xi, le, N)
+        for j in range(2):
+            k = 2 * w + j
+            idx[k, 0], idx[k, 1], idx[k, 2], idx[k, 3] = dof_w[j, e], dof_t[j, e], dof_w[j, e + 1], dof_t[j, e + 1]
+            for m in range(4):
+                val[k, m] = N[m]
+
+
+@kernel
+def contact_matvec_sub(k_c, idx, val, u, out):
+    """out −= K_c u, K_c = k_c Σ U_k U_kᵀ (contact_shapes)."""
+    for k in range(idx.shape[0]):
+        z = 0.0
+        for m in range(4):
+            z += val[k, m] * u[idx[k, m]]
+        for m in range(4):
+            out[idx[k, m]] -= k_c * val[k, m] * z
+
+
+@kernel
+def newmark_steps(n_steps, h, S_factor, Mb, Cb, F, u, v, a, rhs, tmp, tmp2, idx, val, Z, G):
     """n_steps of Newmark's average-acceleration rule under the constant load F; S_factor is the
-    band Cholesky factor of K + (2/h)C + (4/h²)M. u, v, a updated in place."""
+    band Cholesky factor of S = K + (2/h)C + (4/h²)M. u, v, a updated in place. With contact
+    springs K_c = k_c Σ U_k U_kᵀ (idx, val of contact_shapes; none when idx has no rows) the
+    stiffness is K + K_c: (S + K_c)⁻¹ by Woodbury's identity, Z = S⁻¹U and G = (I/k_c + UᵀZ)⁻¹."""
     n = u.shape[0]
     c0, c1, c2 = 4.0 / (h * h), 4.0 / h, 2.0 / h
+    nc = idx.shape[0]
     for _ in range(n_steps):
         for i in range(n):
             rhs[i] = F[i]
@@ -234,6 +269,17 @@ def newmark_steps(n_steps, h, S_factor, Mb, Cb, F, u, v, a, rhs, tmp, tmp2):
             tmp2[i] = c2 * u[i] + v[i]
         band_matvec2_add(Mb, tmp, Cb, tmp2, rhs)
         band_solve(S_factor, rhs)
+        for k in range(nc):              # rhs −= Z G Uᵀ rhs
+            z = 0.0
+            for m in range(4):
+                z += val[k, m] * rhs[idx[k, m]]
+            tmp[k] = z
+        for k in range(nc):
+            c = 0.0
+            for m in range(nc):
+                c += G[k, m] * tmp[m]
+            for i in range(n):
+                rhs[i] -= Z[i, k] * c
         for i in range(n):
             du = rhs[i] - u[i]
             a_new = c0 * du - c1 * v[i] - a[i]
@@ -271,6 +317,10 @@ class FlexTrack:
         self.M, self.C, self.K = self._assemble()
         self.n = self.K.shape[1]
         self.max_step = p["solver.step"]
+        self.contact = p["coupling.contact_stiffness"]
+        n_contacts = N_WHEELS if self.contact > 0 else 0
+        self._idx, self._val = np.zeros((n_contacts, 4), np.int64), np.zeros((n_contacts, 4))
+        self._z_held = np.zeros(N_WHEELS)     # the rail at the wheels the wagon held (coupling.contact_stiffness)
         self._factors: dict = {}
         self._shape = np.zeros(4)
         self.F, self._F_before = np.zeros(self.n), np.zeros(self.n)
@@ -399,6 +449,7 @@ class FlexTrack:
         band_solve(self._factors["static"], self.u)
         self.v[:] = 0.0
         self.a[:] = 0.0
+        self._z_held = self.motion(positions)[0]
 
     def advance(self, t_end, positions, Q, Y):
         """Integrate from self.t to t_end (s) with the wheel forces held at their values at the
@@ -407,8 +458,16 @@ class FlexTrack:
         if not (math.isfinite(interval) and interval >= 0):
             raise ValueError(f"advance: t_end = {t_end!r} s must be finite and not before t = {self.t!r} s")
         self._F_before[:] = self.F
-        self._loads(positions, Q, Y)
-        load_jump(self._F_before, self.F, self._factors["mass"], self.a, self._tmp)
+        contact_matvec_sub(self.contact, self._idx, self._val, self.u, self._F_before)   # the load at u now
+        z_held = self._z_held
+        self._z_held = self.motion(positions)[0]          # what the wagon holds from now on
+        self._loads(positions, np.asarray(Q, float) - self.contact * z_held, Y)
+        if self.contact > 0:
+            contact_shapes(positions, self.start, self.element_length, self.dof_w, self.dof_t, self._shape,
+                           self._idx, self._val)
+        F_now = self.F.copy()
+        contact_matvec_sub(self.contact, self._idx, self._val, self.u, F_now)
+        load_jump(self._F_before, F_now, self._factors["mass"], self.a, self._tmp)
         if interval == 0:
             return
         n_steps = int(math.ceil(interval / self.max_step * (1 - 1e-12)))
@@ -416,11 +475,26 @@ class FlexTrack:
         key = round(h, 15)
         if key not in self._factors:
             self._factors[key] = self._factor(self.K + 2 / h * self.C + 4 / h**2 * self.M)
+        Z, G = self._woodbury(self._factors[key])
         newmark_steps(n_steps, h, self._factors[key], self.M, self.C, self.F, self.u, self.v, self.a,
-                      self._rhs, self._tmp, self._tmp2)
+                      self._rhs, self._tmp, self._tmp2, self._idx, self._val, Z, G)
         if not np.all(np.isfinite(self.u)):
             raise FloatingPointError(f"FlexTrack state not finite at t = {t_end!r} s")
         self.t = t_end
+
+    def _woodbury(self, S_factor):
+        """(Z, G) of newmark_steps for the contact springs at the wheels now: Z = S⁻¹U (a band
+        solve per wheel), G = (I/k_c + UᵀZ)⁻¹; empty without contact springs."""
+        nc = self._idx.shape[0]
+        Z = np.zeros((self.n, nc))
+        for k in range(nc):
+            col = np.zeros(self.n)
+            col[self._idx[k]] = self._val[k]
+            band_solve(S_factor, col)
+            Z[:, k] = col
+        G = np.linalg.inv(np.eye(nc) / self.contact + np.array([[self._val[k] @ Z[self._idx[k], m] for m in range(nc)]
+                                                                for k in range(nc)])) if nc else np.zeros((0, 0))
+        return np.ascontiguousarray(Z), G
 
     def motion(self, positions):
         """(z, dz, y, dy): rail vertical displacement (m, up) and velocity, lateral displacement

@@ -1,5 +1,6 @@
-"""`flatwagon build`: dist/FlatWagon.fmu, dist/TrackLayout.fmu (FMI 2.0 Co-Simulation,
-pythonfmu) and dist/WagonOnTrack.ssp (SSP 1.0, the two FMUs connected; docs/ssp.md).
+"""`flatwagon build`: dist/FlatWagon.fmu, dist/TrackLayout.fmu, dist/FlexTrack.fmu (FMI 2.0
+Co-Simulation, pythonfmu) and dist/WagonOnTrack.ssp (SSP 1.0, FlatWagon and TrackLayout
+connected; docs/ssp.md).
 
 The FMUs come from fmu/build.py, the SSP from fmu/ssp.py; the SSP reuses FMUs next to
 --dest that were built from the current sources.
@@ -9,19 +10,20 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, HARNESS, REFERENCE_XML, REPO, TRACK_IDENTIFIER,
-                         TRACK_REFERENCE_XML, TRACKLAYOUT, build_fmu, build_hash, build_track_fmu, check_reference,
-                         fmu_build_id, model_description)
+from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, FLEXTRACK_IDENTIFIER, FLEXTRACK_REFERENCE_XML, HARNESS,
+                         REFERENCE_XML, REPO, TRACK_IDENTIFIER, TRACK_REFERENCE_XML, TRACKLAYOUT, build_flextrack_fmu,
+                         build_fmu, build_hash, build_track_fmu, check_reference, fmu_build_id, model_description)
 from ..fmu.ssp import build_ssp
 
 
 def add_parser(sub):
-    p = sub.add_parser("build", help="build dist/FlatWagon.fmu, dist/TrackLayout.fmu and dist/WagonOnTrack.ssp",
+    p = sub.add_parser("build", help="build dist/FlatWagon.fmu, dist/TrackLayout.fmu, dist/FlexTrack.fmu and "
+                       "dist/WagonOnTrack.ssp",
                        description=__doc__.split("\n\n")[0])
     p.add_argument("--dest", default="dist/FlatWagon.fmu", help="FlatWagon FMU to write (default %(default)s); "
-                   "TrackLayout.fmu and WagonOnTrack.ssp go next to it")
-    p.add_argument("--only", choices=("wagon", "track", "ssp"), action="append",
-                   help="build only this artefact (repeatable; default: all three; ssp reuses the FMUs "
+                   "TrackLayout.fmu, FlexTrack.fmu and WagonOnTrack.ssp go next to it")
+    p.add_argument("--only", choices=("wagon", "track", "flextrack", "ssp"), action="append",
+                   help="build only this artefact (repeatable; default: all four; ssp reuses the FMUs "
                         "next to --dest when they are current)")
     p.add_argument("--scenario", default=None,
                    help=f"scenario the SSP is parameterised with (default harness/{DEFAULT_SCENARIO.relative_to(HARNESS)})")
@@ -40,7 +42,7 @@ def add_parser(sub):
 
 
 def main(args) -> int:
-    only = set(args.only or ("wagon", "track", "ssp"))
+    only = set(args.only or ("wagon", "track", "flextrack", "ssp"))
     wagon = Path(args.dest)
     track = wagon.with_name(f"{TRACK_IDENTIFIER}.fmu")
     bridge = not args.no_status_bridge
@@ -50,6 +52,9 @@ def main(args) -> int:
                                 self_contained=args.self_contained), REFERENCE_XML))
     if "track" in only:
         built.append((build_track_fmu(track, status_bridge=bridge), TRACK_REFERENCE_XML))
+    if "flextrack" in only:
+        built.append((build_flextrack_fmu(wagon.with_name(f"{FLEXTRACK_IDENTIFIER}.fmu"), status_bridge=bridge),
+                      FLEXTRACK_REFERENCE_XML))
     for fmu, ref in built:
         print(f"wrote {fmu}")
         if args.update_reference:
