@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexTrack" guid="ec48bb06-fdc7-11f1-9481-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T05:24:15+00:00" variableNamingConvention="structured" description="Two R65 rails on discrete pad-sleeper-ballast supports (Euler-Bernoulli beams, Newmark): wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexTrack" guid="6916b572-fdcb-11f1-903d-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T05:49:11+00:00" variableNamingConvention="structured" description="Two R65 rails on discrete pad-sleeper-ballast supports (Euler-Bernoulli beams, Newmark): wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="FlexTrack" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1">
@@ -260,6 +260,30 @@
     </ScalarVariable>
     <ScalarVariable name="coupling.contact_stiffness" valueReference="71" description="the wheel's normal contact stiffness, treated implicitly over a call: the held wheel load follows the rail's own vertical displacement at the wheel with it, from the displacement the wagon held when it computed the load (the wheel held where it was); 0: the load held. Any value converges to the same coupled solution as the step shrinks; the wagon's Hertz stiffness keeps the coupling stable at far longer steps (docs/ssp.md) [[0, 1e+11] N/m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[1].left" valueReference="72" description="static load of wheel 1 left that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[1].right" valueReference="73" description="static load of wheel 1 right that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[2].left" valueReference="74" description="static load of wheel 2 left that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[2].right" valueReference="75" description="static load of wheel 2 right that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[3].left" valueReference="76" description="static load of wheel 3 left that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[3].right" valueReference="77" description="static load of wheel 3 right that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[4].left" valueReference="78" description="static load of wheel 4 left that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
+    </ScalarVariable>
+    <ScalarVariable name="reference.Q[4].right" valueReference="79" description="static load of wheel 4 right that `start_coupled` puts the track under (at the first step), the vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given at the start [[0, 1e+06] N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -43,7 +43,7 @@ def _current(path, kind, needs_cache):
 
 @pytest.fixture(scope="session")
 def built(tmp_path_factory):
-    """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu}: dist/ when built from the current
+    """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu, "flextrack": FlexTrack.fmu}: dist/ when built from the current
     sources with the default options, else built once into a session temp folder (which
     FLATWAGON_TEST_REBUILD=1 forces)."""
     import os
@@ -57,7 +57,8 @@ def built(tmp_path_factory):
     out = None
     fmus = {}
     for key, kind, make, needs_cache in (("wagon", build.FLATWAGON, build.build_fmu, True),
-                                         ("track", build.TRACKLAYOUT, build.build_track_fmu, False)):
+                                         ("track", build.TRACKLAYOUT, build.build_track_fmu, False),
+                                         ("flextrack", build.FLEXTRACK, build.build_flextrack_fmu, False)):
         path = dist / f"{kind.identifier}.fmu"
         if os.environ.get("FLATWAGON_TEST_REBUILD") != "1" and _current(path, kind, needs_cache):
             fmus[key] = path

@@ -342,3 +342,21 @@ def test_libcosim_runs_the_ssp_file_and_agrees_with_flatwagon_run(short_ssps):
     time, values = run_ssp_libcosim(ssp, output_interval=1e-3, outputs=SIGNALS)
     assert time[-1] == pytest.approx(1.5)
     _compare(time, values, native, 6e-2)
+
+
+def test_wagon_on_flextrack_ssp_runs_in_the_projects_master_and_libcosim(built, tmp_path):
+    """dist/WagonOnFlexTrack.ssp (FlatWagon with its external track, FlexTrack, TrackLayout):
+    fmpy's schema validation, then 20 ms of the paper's curve start (H = 1e-4 s, FLEX_STEP) in
+    this module's Jacobi master and in libcosim from the SSP file alone: both run, starting at
+    rest on the track loaded statically (FlexTrack's reference loads), and agree (both Jacobi)
+    to 1e-9 of the wheel load. fmpy's simulate_ssp does not run it yet (a wheel lifts within
+    1 ms: docs/ssp.md)."""
+    from flatwagon_harness.fmu.ssp import FLEX_STEP, build_flextrack_ssp
+    ssp = build_flextrack_ssp(tmp_path / "WagonOnFlexTrack.ssp", DEFAULT_SCENARIO, built["wagon"], built["track"],
+                              built["flextrack"])
+    assert validate_ssp(ssp) == []
+    times, ours = run_ssp(ssp, stop_time=0.02, step_size=FLEX_STEP, output_interval=0.01, master="jacobi")
+    q = ours["FlatWagon.wheel.Q[1].left"]
+    assert abs(q[0] - q[-1]) < 0.05 * q[0]                  # still on the rail, near its static load
+    t_cosim, theirs = run_ssp_libcosim(ssp, stop_time=0.02, output_interval=0.01, outputs=("wheel.Q[1].left",))
+    assert theirs["FlatWagon.wheel.Q[1].left"][-1] == pytest.approx(q[-1], rel=1e-9)

@@ -69,7 +69,13 @@ TABLE = (
        "when it computed the load (the wheel held where it was); 0: the load held. Any value converges "
        "to the same coupled solution as the step shrinks; the wagon's Hertz stiffness keeps the coupling "
        "stable at far longer steps (docs/ssp.md)"),
-)
+) + tuple(
+    _p(f"reference.Q[{w}].{side}", "", "N", 0.0, "N", 0.0, 1e6,
+       f"static load of wheel {w} {side} that `start_coupled` puts the track under (at the first step), the "
+       "vertical outputs then measured from that static state: a wagon in equilibrium on rails at zero starts "
+       "in equilibrium on the loaded track whatever a master passes at initialisation; all 0: the loads given "
+       "at the start")
+    for w in range(1, 5) for side in ("left", "right"))
 BY_NAME = {p.name: p for p in TABLE}
 
 
@@ -320,7 +326,10 @@ class FlexTrack:
         self.contact = p["coupling.contact_stiffness"]
         n_contacts = N_WHEELS if self.contact > 0 else 0
         self._idx, self._val = np.zeros((n_contacts, 4), np.int64), np.zeros((n_contacts, 4))
-        self._z_held = np.zeros(N_WHEELS)     # the rail at the wheels the wagon held (coupling.contact_stiffness)
+        self._z_held = np.zeros(N_WHEELS)     # the rail (from the unloaded track) at the wheels the wagon held
+        self.reference = np.array([p[f"reference.Q[{w}].{side}"] for w in range(1, 5) for side in ("left", "right")])
+        self._z_offset = np.zeros(N_WHEELS)   # what motion's z is measured from (start_coupled)
+        self._pending_start = False
         self._factors: dict = {}
         self._shape = np.zeros(4)
         self.F, self._F_before = np.zeros(self.n), np.zeros(self.n)
@@ -449,7 +458,23 @@ class FlexTrack:
         band_solve(self._factors["static"], self.u)
         self.v[:] = 0.0
         self.a[:] = 0.0
-        self._z_held = self.motion(positions)[0]
+        self._z_held = self._rail_z(positions)
+
+    def start_coupled(self, positions, Q, Y):
+        """The start of a coupled run: with reference loads (reference.Q...) the track is put
+        under them statically at the first advance, at the wheelsets' positions then (a master
+        may pass no inputs at initialisation), and the rail's vertical displacement at the
+        wheels is measured from there (motion: zero until then); without, set_static under
+        Q, Y (from the unloaded track)."""
+        if self.reference.any():
+            self._pending_start = True
+        else:
+            self.set_static(positions, Q, Y)
+
+    def _start_under_reference(self, positions):
+        self._pending_start = False
+        self.set_static(positions, self.reference, np.zeros(N_WHEELS))
+        self._z_offset = self._rail_z(positions)
 
     def advance(self, t_end, positions, Q, Y):
         """Integrate from self.t to t_end (s) with the wheel forces held at their values at the
@@ -457,10 +482,12 @@ class FlexTrack:
         interval = t_end - self.t
         if not (math.isfinite(interval) and interval >= 0):
             raise ValueError(f"advance: t_end = {t_end!r} s must be finite and not before t = {self.t!r} s")
+        if self._pending_start:
+            self._start_under_reference(positions)
         self._F_before[:] = self.F
         contact_matvec_sub(self.contact, self._idx, self._val, self.u, self._F_before)   # the load at u now
         z_held = self._z_held
-        self._z_held = self.motion(positions)[0]          # what the wagon holds from now on
+        self._z_held = self._rail_z(positions)            # what the wagon holds from now on
         self._loads(positions, np.asarray(Q, float) - self.contact * z_held, Y)
         if self.contact > 0:
             contact_shapes(positions, self.start, self.element_length, self.dof_w, self.dof_t, self._shape,
@@ -482,6 +509,10 @@ class FlexTrack:
             raise FloatingPointError(f"FlexTrack state not finite at t = {t_end!r} s")
         self.t = t_end
 
+    def _rail_z(self, positions):
+        """The rail's vertical displacement at the wheels from the unloaded track (m)."""
+        return self.motion(positions)[0] + self._z_offset
+
     def _woodbury(self, S_factor):
         """(Z, G) of newmark_steps for the contact springs at the wheels now: Z = S⁻¹U (a band
         solve per wheel), G = (I/k_c + UᵀZ)⁻¹; empty without contact springs."""
@@ -497,16 +528,19 @@ class FlexTrack:
         return np.ascontiguousarray(Z), G
 
     def motion(self, positions):
-        """(z, dz, y, dy): rail vertical displacement (m, up) and velocity, lateral displacement
+        """(z, dz, y, dy): rail vertical displacement (m, up; from the static state of `start_coupled`
+        under reference loads, else from the unloaded track) and velocity, lateral displacement
         (m, left) and velocity at the eight wheels."""
         positions = np.ascontiguousarray(positions, float)
         if positions.shape != (N_WHEELSETS,):
             raise ValueError(f"FlexTrack needs 4 wheelset positions; got shape {positions.shape}")
         self._check_positions(positions)
         z, dz, y, dy = (np.zeros(N_WHEELS) for _ in range(4))
+        if self._pending_start:       # the static state under the reference loads: zero from there
+            return z, dz, y, dy
         rail_motion(positions, self.u, self.v, self.start, self.element_length, self.dof_w, self.dof_t,
                     self._shape, z, dz, y, dy)
-        return z, dz, y, dy
+        return z - self._z_offset, dz, y, dy
 
     def rail_profile(self, beam):
         """Node positions (m) and the displacement of one beam (VERTICAL_LEFT..LATERAL_RIGHT) there."""

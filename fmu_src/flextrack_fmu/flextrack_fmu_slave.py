@@ -13,8 +13,9 @@ Parameters: FlexTrack's table (`pad.stiffness_z`, `segment.length`, `solver.step
 
 Feedthrough: the outputs depend directly on `wheelset.s[w]` (where the rail is read), not on
 the forces: a force acts on the rail's state only through the step that holds it. At
-initialisation the track is put in static equilibrium under the forces given then. No FMU
-state (canGetAndSetFMUstate false). The first instance in a process compiles the numba kernels
+initialisation the track is put in static equilibrium under the forces given then; with
+`reference.Q[w].side` given, under those loads at the first step instead, `rail.z` measured
+from there (FlexTrack.start_coupled). No FMU state (canGetAndSetFMUstate false). The first instance in a process compiles the numba kernels
 into resources/flextrack_model/__pycache__ (tens of seconds; later instances reuse them).
 
 Code identity and memory as in the TrackLayout slave: the build installs this script as
@@ -163,7 +164,7 @@ class FlexTrack(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.DefinedOn
                 raise RuntimeError("the track model could not be loaded (see the first message)")
             params = {p.name: self._values[VR_PAR + k] for k, p in enumerate(self._table)}
             track = self._pkg.FlexTrack(params)
-            track.set_static(*self._inputs())
+            track.start_coupled(*self._inputs())
             self._track = track
             self._compute()
         except Exception as exc:

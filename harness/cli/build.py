@@ -1,6 +1,6 @@
 """`flatwagon build`: dist/FlatWagon.fmu, dist/TrackLayout.fmu, dist/FlexTrack.fmu (FMI 2.0
-Co-Simulation, pythonfmu) and dist/WagonOnTrack.ssp (SSP 1.0, FlatWagon and TrackLayout
-connected; docs/ssp.md).
+Co-Simulation, pythonfmu), dist/WagonOnTrack.ssp (SSP 1.0, FlatWagon and TrackLayout
+connected) and dist/WagonOnFlexTrack.ssp (FlatWagon on FlexTrack along TrackLayout; docs/ssp.md).
 
 The FMUs come from fmu/build.py, the SSP from fmu/ssp.py; the SSP reuses FMUs next to
 --dest that were built from the current sources.
@@ -10,10 +10,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, FLEXTRACK_IDENTIFIER, FLEXTRACK_REFERENCE_XML, HARNESS,
+from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, FLEXTRACK, FLEXTRACK_IDENTIFIER, FLEXTRACK_REFERENCE_XML, HARNESS,
                          REFERENCE_XML, REPO, TRACK_IDENTIFIER, TRACK_REFERENCE_XML, TRACKLAYOUT, build_flextrack_fmu,
                          build_fmu, build_hash, build_track_fmu, check_reference, fmu_build_id, model_description)
-from ..fmu.ssp import build_ssp
+from ..fmu.ssp import build_flextrack_ssp, build_ssp
 
 
 def add_parser(sub):
@@ -70,12 +70,16 @@ def main(args) -> int:
         else:
             print(f"modelDescription.xml matches {ref.relative_to(REPO)}")
     if "ssp" in only:
-        for fmu, make in ((wagon, lambda: build_fmu(wagon, warm_cache=not args.no_cache, status_bridge=bridge)),
-                          (track, lambda: build_track_fmu(track, status_bridge=bridge))):
-            kind = FLATWAGON if fmu == wagon else TRACKLAYOUT
+        flex = wagon.with_name(f"{FLEXTRACK_IDENTIFIER}.fmu")
+        for fmu, kind, make in ((wagon, FLATWAGON, lambda: build_fmu(wagon, warm_cache=not args.no_cache,
+                                                                       status_bridge=bridge)),
+                                (track, TRACKLAYOUT, lambda: build_track_fmu(track, status_bridge=bridge)),
+                                (flex, FLEXTRACK, lambda: build_flextrack_fmu(flex, status_bridge=bridge))):
             if fmu_build_id(fmu) != build_hash(kind):
                 print(f"{fmu} missing or not built from the current sources: building it")
                 make()
-        ssp = build_ssp(wagon.with_name("WagonOnTrack.ssp"), args.scenario or DEFAULT_SCENARIO, wagon, track)
-        print(f"wrote {ssp}")
+        scenario = args.scenario or DEFAULT_SCENARIO
+        for ssp in (build_ssp(wagon.with_name("WagonOnTrack.ssp"), scenario, wagon, track),
+                    build_flextrack_ssp(wagon.with_name("WagonOnFlexTrack.ssp"), scenario, wagon, track, flex)):
+            print(f"wrote {ssp}")
     return rc

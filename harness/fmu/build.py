@@ -330,6 +330,7 @@ def run(params, curve, irregular, n=300, h=1e-3):
     fmu.freeInstance()
 run({}, 0.0, False)
 run({"cargo.shift_y": 0.2, "cargo.shift_x": 1.0}, 1 / 600, True)
+run({"track.model": 1}, 0.0, True, n=50)    # the external track's kernels (its inputs at zero)
 # without the status bridge the FMU's binary is pythonfmu's library, whose interpreter teardown
 # runs after its own static objects are destroyed (heap corruption at exit, status_bridge.c):
 # run it first, as the bridge does (a bridge's binary has no such function)

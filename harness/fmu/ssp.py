@@ -40,7 +40,7 @@ SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
 OSP = "http://opensimulationplatform.com/SSP/OSPAnnotations"
-WAGON, TRACK = "FlatWagon", "TrackLayout"
+WAGON, TRACK, FLEX = "FlatWagon", "TrackLayout", "FlexTrack"
 GEOMETRY = ("wagon.half_base", "bogie.half_wheelbase")
 
 
@@ -114,9 +114,64 @@ def _annotations(step: float) -> tuple[str, str]:
     return system, experiment
 
 
+def _component(name, variables, causalities=("input", "output")):
+    """An SSD Component of resources/<name>.fmu with its connectors and its SSV binding."""
+    return (f'      <ssd:Component name="{name}" type="application/x-fmu-sharedlibrary" '
+            f'source="resources/{name}.fmu">\n        <ssd:Connectors>\n'
+            + _connectors(variables, causalities).replace("\n        ", "\n          ").replace(
+                "        <ssd:Connector", "          <ssd:Connector", 1)
+            + f'\n        </ssd:Connectors>\n        <ssd:ParameterBindings>\n'
+            f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
+            f'source="resources/{name}.ssv"/>\n        </ssd:ParameterBindings>\n      </ssd:Component>')
+
+
+def _ssd(name, description, components, connections, step, duration) -> str:
+    """SystemStructure.ssd: `components` (name, FMU variables) in that order, `connections`
+    (start element, connector, end element, connector), both tools' annotations at `step`."""
+    rows = [f'      <ssd:Connection startElement="{a}" startConnector={quoteattr(x)} '
+            f'endElement="{b}" endConnector={quoteattr(y)}/>' for a, x, b, y in connections]
+    system_note, experiment_note = _annotations(step)
+    elements = "\n".join(_component(n, variables) for n, variables in components)
+    return f'''<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="{SSD}" xmlns:ssc="{SSC}" xmlns:oms="{OMS}" xmlns:osp="{OSP}"
+    version="1.0" name="{name}" generationTool="flatwagon (harness/fmu/ssp.py)">
+  <ssd:System name="{name}" description={quoteattr(description)}>
+    <ssd:Elements>
+{elements}
+    </ssd:Elements>
+    <ssd:Connections>
+{chr(10).join(rows)}
+    </ssd:Connections>
+{system_note}  </ssd:System>
+  <ssd:DefaultExperiment startTime="0.0" stopTime="{duration!r}">
+{experiment_note}  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+'''
+
+
 def build_ssp(dest="dist/WagonOnTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu="dist/FlatWagon.fmu",
               track_fmu="dist/TrackLayout.fmu") -> Path:
     """Write the SSP for `scenario` (a scenario file) around the two built FMUs."""
+    sc, text, csv = _scenario(scenario)
+    wagon_vars, track_vars = _variables(wagon_fmu), _variables(track_fmu)
+    wagon_params = {v.name for v in wagon_vars if v.causality == "parameter"}
+    track_in = [v.name for v in track_vars if v.causality == "output"]
+    missing = [n for n in track_in if n not in {v.name for v in wagon_vars if v.causality == "input"}]
+    if missing:
+        raise RuntimeError(f"{wagon_fmu} lacks the inputs {missing[:3]} that {track_fmu} feeds")
+    wagon_values = {k: ("Real", x) for k, x in sc.overrides.items() if k in wagon_params}
+    track_values = {k: ("Real", sc.parameters[k]) for k in GEOMETRY}
+    track_values["track.run_in"] = ("Real", (sc.track_info["irregularities"] or {}).get("run_in_m", 0.0))
+    connections = [(TRACK, n, WAGON, n) for n in track_in] + [(WAGON, "position.s", TRACK, "position.s")]
+    ssd = _ssd("WagonOnTrack", "FlatWagon on the track of scenario " + sc.name,
+               [(TRACK, track_vars), (WAGON, wagon_vars)], connections, sc.communication_step, sc.duration)
+    return _write_ssp(dest, ssd, {WAGON: Path(wagon_fmu).read_bytes(), TRACK: _packed_track_fmu(track_fmu, text, csv)},
+                      {WAGON: wagon_values, TRACK: track_values}, sc.name)
+
+
+def _scenario(scenario):
+    """(scenario, its TOML text, its measured-track CSV or None): validated (load_scenario, and a
+    start an SSP master can take), the CSV named in the text as packed beside it."""
     from ..run.scenario_file import load_scenario
     scenario = Path(scenario)
     sc = load_scenario(scenario)            # validates it, gives parameters and the run's length
@@ -127,55 +182,71 @@ def build_ssp(dest="dist/WagonOnTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu
     if "file" in irr:                       # a measured-track CSV: packed beside the scenario
         csv = (scenario.parent / irr["file"]).resolve()
         text = text.replace(f'"{irr["file"]}"', f'"{csv.name}"')
-    wagon_vars, track_vars = _variables(wagon_fmu), _variables(track_fmu)
-    wagon_params = {v.name for v in wagon_vars if v.causality == "parameter"}
-    track_in = [v.name for v in track_vars if v.causality == "output"]
-    missing = [n for n in track_in if n not in {v.name for v in wagon_vars if v.causality == "input"}]
-    if missing:
-        raise RuntimeError(f"{wagon_fmu} lacks the inputs {missing[:3]} that {track_fmu} feeds")
-    wagon_values = {k: ("Real", x) for k, x in sc.overrides.items() if k in wagon_params}
-    track_values = {k: ("Real", sc.parameters[k]) for k in GEOMETRY}
-    track_values["track.run_in"] = ("Real", (sc.track_info["irregularities"] or {}).get("run_in_m", 0.0))
-    connections = [f'      <ssd:Connection startElement="{TRACK}" startConnector={quoteattr(n)} '
-                   f'endElement="{WAGON}" endConnector={quoteattr(n)}/>' for n in track_in]
-    connections.append(f'      <ssd:Connection startElement="{WAGON}" startConnector="position.s" '
-                       f'endElement="{TRACK}" endConnector="position.s"/>')
+    return sc, text, csv
 
-    def component(name, variables, causalities):
-        return (f'      <ssd:Component name="{name}" type="application/x-fmu-sharedlibrary" '
-                f'source="resources/{name}.fmu">\n        <ssd:Connectors>\n'
-                + _connectors(variables, causalities).replace("\n        ", "\n          ").replace(
-                    "        <ssd:Connector", "          <ssd:Connector", 1)
-                + f'\n        </ssd:Connectors>\n        <ssd:ParameterBindings>\n'
-                f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
-                f'source="resources/{name}.ssv"/>\n        </ssd:ParameterBindings>\n      </ssd:Component>')
 
-    system_note, experiment_note = _annotations(sc.communication_step)
-    ssd = f'''<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="{SSD}" xmlns:ssc="{SSC}" xmlns:oms="{OMS}" xmlns:osp="{OSP}"
-    version="1.0" name="WagonOnTrack" generationTool="flatwagon (harness/fmu/ssp.py)">
-  <ssd:System name="WagonOnTrack" description={quoteattr("FlatWagon on the track of scenario " + sc.name)}>
-    <ssd:Elements>
-{component(TRACK, track_vars, ("input", "output"))}
-{component(WAGON, wagon_vars, ("input", "output"))}
-    </ssd:Elements>
-    <ssd:Connections>
-{chr(10).join(connections)}
-    </ssd:Connections>
-{system_note}  </ssd:System>
-  <ssd:DefaultExperiment startTime="0.0" stopTime="{sc.duration!r}">
-{experiment_note}  </ssd:DefaultExperiment>
-</ssd:SystemStructureDescription>
-'''
+def _write_ssp(dest, ssd: str, fmus: dict, values: dict, what: str) -> Path:
+    """The SSP zip: the SSD, resources/<name>.fmu and resources/<name>.ssv of each component."""
     dest = Path(dest)
     dest.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(dest, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
-        z.write(wagon_fmu, f"resources/{WAGON}.fmu")
-        z.writestr(f"resources/{TRACK}.fmu", _packed_track_fmu(track_fmu, text, csv))
-        z.writestr(f"resources/{WAGON}.ssv", _ssv(f"{WAGON} parameters of {sc.name}", wagon_values))
-        z.writestr(f"resources/{TRACK}.ssv", _ssv(f"{TRACK} parameters of {sc.name}", track_values))
+        for name, data in fmus.items():
+            z.writestr(f"resources/{name}.fmu", data)
+        for name, vals in values.items():
+            z.writestr(f"resources/{name}.ssv", _ssv(f"{name} parameters of {what}", vals))
     return dest
+
+
+# the communication step WagonOnFlexTrack.ssp needs: the Hertz spring across the exchange,
+# treated implicitly on FlexTrack's side (coupling.contact_stiffness), is stable at 1e-4 s
+# (docs/ssp.md, "The wagon on a track model")
+FLEX_STEP = 1e-4
+
+
+def build_flextrack_ssp(dest="dist/WagonOnFlexTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu="dist/FlatWagon.fmu",
+                        track_fmu="dist/TrackLayout.fmu", flex_fmu="dist/FlexTrack.fmu", duration=None) -> Path:
+    """Write the SSP of FlatWagon on an external track (track.model = 1), FlexTrack, with
+    TrackLayout's curvature, cant and irregularities, for `scenario`: FlexTrack's segment
+    covers the wheelsets' positions over the run (`duration`, s, default the scenario's), its
+    contact stiffness is the wagon's Hertz stiffness, its reference loads the wagon's static
+    wheel loads, the communication step FLEX_STEP."""
+    from flatwagon.simulator import Simulator
+    sc, text, csv = _scenario(scenario)
+    duration = sc.duration if duration is None else float(duration)
+    wagon_vars, track_vars, flex_vars = _variables(wagon_fmu), _variables(track_fmu), _variables(flex_fmu)
+    wagon_params = {v.name for v in wagon_vars if v.causality == "parameter"}
+    wagon_values = {k: ("Real", x) for k, x in sc.overrides.items() if k in wagon_params}
+    wagon_values["track.model"] = ("Real", 1.0)
+    params = sc.parameters.updated({"track.model": 1.0})
+    wagon = Simulator(params)                # its equilibrium on straight track, the rails at zero
+    reach = float(max(abs(x) for x in sc.wheelset_x))
+    margin = 8.0 + 1.0                       # FlexTrack's segment.margin and a sleeper bay or so
+    flex_values = {"segment.start": ("Real", -reach - margin),
+                   "segment.length": ("Real", params["speed"] * duration + 2 * (reach + margin)),
+                   "solver.step": ("Real", min(5e-4, FLEX_STEP)),
+                   "coupling.contact_stiffness": ("Real", wagon.model.hertz_stiffness())}
+    # the track starts under the wagon's static wheel loads on the rails at zero, which are
+    # where the wagon starts whatever a master passes it at initialisation (fmpy's: zeros)
+    flex_values.update({f"reference.Q{x}": ("Real", wagon.outputs()[f"rail.Q{x}"])
+                        for x in (f"[{w}].{j}" for w in range(1, 5) for j in ("left", "right"))})
+    # and its inputs' start values the wagon's at the start: a master that steps before the first
+    # exchange (fmpy's) holds them over the first step, instead of zero loads at zero
+    flex_values.update({f"rail.Q{x}": v for x, v in ((k[len("reference.Q"):], v) for k, v in flex_values.items()
+                                                     if k.startswith("reference.Q"))})
+    flex_values.update({f"wheelset.s[{w}]": ("Real", wagon.outputs()[f"wheelset.s[{w}]"]) for w in range(1, 5)})
+    track_values = {k: ("Real", sc.parameters[k]) for k in GEOMETRY}
+    track_values["track.run_in"] = ("Real", (sc.track_info["irregularities"] or {}).get("run_in_m", 0.0))
+    track_out = [v.name for v in track_vars if v.causality == "output"]
+    to_flex = [v.name for v in flex_vars if v.causality == "input"]
+    from_flex = [v.name for v in flex_vars if v.causality == "output"]
+    connections = ([(TRACK, n, WAGON, n) for n in track_out] + [(WAGON, "position.s", TRACK, "position.s")]
+                   + [(WAGON, n, FLEX, n) for n in to_flex] + [(FLEX, n, WAGON, n) for n in from_flex])
+    ssd = _ssd("WagonOnFlexTrack", f"FlatWagon on FlexTrack along the track of scenario {sc.name}",
+               [(TRACK, track_vars), (WAGON, wagon_vars), (FLEX, flex_vars)], connections, FLEX_STEP, duration)
+    return _write_ssp(dest, ssd, {WAGON: Path(wagon_fmu).read_bytes(), TRACK: _packed_track_fmu(track_fmu, text, csv),
+                                  FLEX: Path(flex_fmu).read_bytes()},
+                      {WAGON: wagon_values, TRACK: track_values, FLEX: flex_values}, sc.name)
 
 
 def validate_ssp(ssp) -> list[str]:
