@@ -79,7 +79,9 @@ def test_track_fmu_passes_fmpy_validation_and_has_the_wagon_inputs_as_outputs(tr
     wagon = read_model_description(str(wagon_fmu))
     wagon_inputs = [(v.name, v.unit) for v in wagon.modelVariables if v.causality == "input"]
     outputs = [(v.name, v.unit) for v in md.modelVariables if v.causality == "output"]
-    assert outputs == wagon_inputs and len(outputs) == 24
+    # the wagon's first 24 inputs; the rest are an external track's rail (rail.*)
+    assert outputs == wagon_inputs[:24] and len(outputs) == 24
+    assert all(name.startswith("rail.") for name, _ in wagon_inputs[24:])
     assert [(v.name, v.type) for v in md.modelVariables if v.causality in ("input", "parameter")] == [
         ("position.s", "Real"), ("wagon.half_base", "Real"), ("bogie.half_wheelbase", "Real"),
         ("track.scenario", "String"), ("track.run_in", "Real")]
@@ -344,13 +346,13 @@ def test_libcosim_runs_the_ssp_file_and_agrees_with_flatwagon_run(short_ssps):
     _compare(time, values, native, 6e-2)
 
 
-def test_wagon_on_flextrack_ssp_runs_in_the_projects_master_and_libcosim(built, tmp_path):
+def test_wagon_on_flextrack_ssp_runs_in_three_masters(built, tmp_path):
     """dist/WagonOnFlexTrack.ssp (FlatWagon with its external track, FlexTrack, TrackLayout):
     fmpy's schema validation, then 20 ms of the paper's curve start (H = 1e-4 s, FLEX_STEP) in
-    this module's Jacobi master and in libcosim from the SSP file alone: both run, starting at
-    rest on the track loaded statically (FlexTrack's reference loads), and agree (both Jacobi)
-    to 1e-9 of the wheel load. fmpy's simulate_ssp does not run it yet (a wheel lifts within
-    1 ms: docs/ssp.md)."""
+    this module's Jacobi master, in libcosim from the SSP file alone and in fmpy's simulate_ssp:
+    all run, starting at rest on the track loaded statically (FlexTrack's reference loads); the
+    first two agree (the same Jacobi exchange) to 1e-9 of the wheel load; fmpy's, whose first
+    step passes zeros (the track starts a step later), stays within 5 % of the static load."""
     from flatwagon_harness.fmu.ssp import FLEX_STEP, build_flextrack_ssp
     ssp = build_flextrack_ssp(tmp_path / "WagonOnFlexTrack.ssp", DEFAULT_SCENARIO, built["wagon"], built["track"],
                               built["flextrack"])
@@ -360,3 +362,5 @@ def test_wagon_on_flextrack_ssp_runs_in_the_projects_master_and_libcosim(built, 
     assert abs(q[0] - q[-1]) < 0.05 * q[0]                  # still on the rail, near its static load
     t_cosim, theirs = run_ssp_libcosim(ssp, stop_time=0.02, output_interval=0.01, outputs=("wheel.Q[1].left",))
     assert theirs["FlatWagon.wheel.Q[1].left"][-1] == pytest.approx(q[-1], rel=1e-9)
+    fmpy_q = run_ssp_fmpy(ssp, stop_time=0.02, step_size=FLEX_STEP)["FlatWagon.wheel.Q[1].left"]
+    assert np.max(np.abs(fmpy_q - q[0])) < 0.05 * q[0]

@@ -462,10 +462,10 @@ class FlexTrack:
 
     def start_coupled(self, positions, Q, Y):
         """The start of a coupled run: with reference loads (reference.Q...) the track is put
-        under them statically at the first advance, at the wheelsets' positions then (a master
-        may pass no inputs at initialisation), and the rail's vertical displacement at the
-        wheels is measured from there (motion: zero until then); without, set_static under
-        Q, Y (from the unloaded track)."""
+        under them statically at the first advance that brings wheel loads, at the wheelsets'
+        positions then (a master may pass no inputs at initialisation, or zeros over its first
+        step), and the rail's vertical displacement at the wheels is measured from there
+        (motion: zero until then); without, set_static under Q, Y (from the unloaded track)."""
         if self.reference.any():
             self._pending_start = True
         else:
@@ -483,6 +483,11 @@ class FlexTrack:
         if not (math.isfinite(interval) and interval >= 0):
             raise ValueError(f"advance: t_end = {t_end!r} s must be finite and not before t = {self.t!r} s")
         if self._pending_start:
+            if not np.any(np.asarray(Q, float)):
+                # no wheel loads yet (fmpy's simulate_ssp sets every input to 0 for its first
+                # step): the track waits at its reference state, its outputs zero
+                self.t = t_end
+                return
             self._start_under_reference(positions)
         self._F_before[:] = self.F
         contact_matvec_sub(self.contact, self._idx, self._val, self.u, self._F_before)   # the load at u now
@@ -534,10 +539,10 @@ class FlexTrack:
         positions = np.ascontiguousarray(positions, float)
         if positions.shape != (N_WHEELSETS,):
             raise ValueError(f"FlexTrack needs 4 wheelset positions; got shape {positions.shape}")
-        self._check_positions(positions)
         z, dz, y, dy = (np.zeros(N_WHEELS) for _ in range(4))
         if self._pending_start:       # the static state under the reference loads: zero from there
             return z, dz, y, dy
+        self._check_positions(positions)
         rail_motion(positions, self.u, self.v, self.start, self.element_length, self.dof_w, self.dof_t,
                     self._shape, z, dz, y, dy)
         return z - self._z_offset, dz, y, dy
