@@ -1,5 +1,6 @@
-"""`flatwagon build`: dist/FlatWagon.fmu, dist/TrackLayout.fmu (FMI 2.0 Co-Simulation,
-pythonfmu) and dist/WagonOnTrack.ssp (SSP 1.0, the two FMUs connected; docs/ssp.md).
+"""`flatwagon build`: dist/FlatWagon.fmu, dist/TrackLayout.fmu, dist/FlexTrack.fmu (FMI 2.0
+Co-Simulation, pythonfmu), dist/WagonOnTrack.ssp (SSP 1.0, FlatWagon and TrackLayout
+connected) and dist/WagonOnFlexTrack.ssp (FlatWagon on FlexTrack along TrackLayout; docs/ssp.md).
 
 The FMUs come from fmu/build.py, the SSP from fmu/ssp.py; the SSP reuses FMUs next to
 --dest that were built from the current sources.
@@ -9,19 +10,21 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, HARNESS, REFERENCE_XML, REPO, TRACK_IDENTIFIER,
-                         TRACK_REFERENCE_XML, TRACKLAYOUT, build_fmu, build_hash, build_track_fmu, check_reference,
-                         fmu_build_id, is_self_contained, model_description)
-from ..fmu.ssp import build_ssp
+from ..fmu.build import (DEFAULT_SCENARIO, FLATWAGON, FLEXTRACK, FLEXTRACK_IDENTIFIER, FLEXTRACK_REFERENCE_XML, HARNESS,
+                         REFERENCE_XML, REPO, TRACK_IDENTIFIER, TRACK_REFERENCE_XML, TRACKLAYOUT, build_flextrack_fmu,
+                         build_fmu, build_hash, build_track_fmu, check_reference, fmu_build_id, is_self_contained,
+                         model_description)
+from ..fmu.ssp import build_flextrack_ssp, build_ssp
 
 
 def add_parser(sub):
-    p = sub.add_parser("build", help="build dist/FlatWagon.fmu, dist/TrackLayout.fmu and dist/WagonOnTrack.ssp",
+    p = sub.add_parser("build", help="build dist/FlatWagon.fmu, dist/TrackLayout.fmu, dist/FlexTrack.fmu and "
+                       "dist/WagonOnTrack.ssp",
                        description=__doc__.split("\n\n")[0])
     p.add_argument("--dest", default="dist/FlatWagon.fmu", help="FlatWagon FMU to write (default %(default)s); "
-                   "TrackLayout.fmu and WagonOnTrack.ssp go next to it")
-    p.add_argument("--only", choices=("wagon", "track", "ssp"), action="append",
-                   help="build only this artefact (repeatable; default: all three; ssp reuses the FMUs "
+                   "TrackLayout.fmu, FlexTrack.fmu and WagonOnTrack.ssp go next to it")
+    p.add_argument("--only", choices=("wagon", "track", "flextrack", "ssp"), action="append",
+                   help="build only this artefact (repeatable; default: all four; ssp reuses the FMUs "
                         "next to --dest when they are current)")
     p.add_argument("--scenario", default=None,
                    help=f"scenario the SSP is parameterised with (default harness/{DEFAULT_SCENARIO.relative_to(HARNESS)})")
@@ -42,9 +45,10 @@ def add_parser(sub):
 
 
 def main(args) -> int:
-    only = set(args.only or ("wagon", "track", "ssp"))
+    only = set(args.only or ("wagon", "track", "flextrack", "ssp"))
     wagon = Path(args.dest)
     track = wagon.with_name(f"{TRACK_IDENTIFIER}.fmu")
+    flex = wagon.with_name(f"{FLEXTRACK_IDENTIFIER}.fmu")
     bridge = not args.no_status_bridge
     whole = not args.lean
     if whole and not bridge:
@@ -57,11 +61,16 @@ def main(args) -> int:
     def make_track():
         return build_track_fmu(track, status_bridge=bridge, self_contained=whole)
 
+    def make_flextrack():
+        return build_flextrack_fmu(flex, status_bridge=bridge, self_contained=whole)
+
     built, rc = [], 0
     if "wagon" in only:
         built.append((make_wagon(), REFERENCE_XML))
     if "track" in only:
         built.append((make_track(), TRACK_REFERENCE_XML))
+    if "flextrack" in only:
+        built.append((make_flextrack(), FLEXTRACK_REFERENCE_XML))
     for fmu, ref in built:
         print(f"wrote {fmu}")
         if args.update_reference:
@@ -77,11 +86,14 @@ def main(args) -> int:
         else:
             print(f"modelDescription.xml matches {ref.relative_to(REPO)}")
     if "ssp" in only:
-        for fmu, make, kind in ((wagon, make_wagon, FLATWAGON), (track, make_track, TRACKLAYOUT)):
+        for fmu, make, kind in ((wagon, make_wagon, FLATWAGON), (track, make_track, TRACKLAYOUT),
+                                (flex, make_flextrack, FLEXTRACK)):
             if fmu_build_id(fmu) != build_hash(kind) or is_self_contained(fmu) != whole:
                 print(f"{fmu} missing, or not built {'self-contained' if whole else 'lean'} from the current "
                       "sources: building it")
                 make()
-        ssp = build_ssp(wagon.with_name("WagonOnTrack.ssp"), args.scenario or DEFAULT_SCENARIO, wagon, track)
-        print(f"wrote {ssp}")
+        scenario = args.scenario or DEFAULT_SCENARIO
+        for ssp in (build_ssp(wagon.with_name("WagonOnTrack.ssp"), scenario, wagon, track),
+                    build_flextrack_ssp(wagon.with_name("WagonOnFlexTrack.ssp"), scenario, wagon, track, flex)):
+            print(f"wrote {ssp}")
     return rc
