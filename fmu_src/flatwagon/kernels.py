@@ -974,8 +974,12 @@ def ros2_advance(q, v, t, t_end, h, reuse, c, ev, eh, dev, deh, slip, filt, mats
             info[0] += 1
         if renew:
             gt = g * tau
-            contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp, mats[32],
-                            mats[33])
+            if mats[19][CP_TABLE] == 0.0:   # as contact_forces: no table arrays on the paper's path
+                contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp, mats[19],
+                                mats[19])
+            else:
+                contact_tangent(q, v, c, ev, eh, dev, deh, mats[17], mats[18], mats[19], Kc, Cc, tmp, mats[32],
+                                mats[33])
             assemble(gt, gt * gt, mats, Kc, Cc, S, True)
             lu_factor(S, order, nb_ptr, nb_idx)
             info[0] = 1
