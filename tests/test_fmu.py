@@ -386,6 +386,31 @@ def test_outputs_available_after_initialisation(md, unzipdir, vr):
     np.testing.assert_array_equal(got, want)
 
 
+def test_outputs_in_initialization_mode_are_the_initial_equilibriums(md, unzipdir, vr):
+    """FMI 2.0 lets a host read the outputs (initial unknowns) before exitInitializationMode:
+    they are the equilibrium of the knowns set so far (the native Simulator's), follow a known
+    changed afterwards, and equal what the FMU gives after initialisation."""
+    read = [vr[n] for n in OUTPUT_NAMES]
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                    instanceName="initial")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    np.testing.assert_array_equal(fmu.getReal(read), Simulator(Parameters()).output_vector())
+    fmu.setReal([vr["cargo.shift_y"]], [0.1])
+    fmu.setReal([vr["track.curvature[1]"]], [1 / 600])
+    shifted = fmu.getReal(read)
+    native = Simulator(Parameters({"cargo.shift_y": 0.1}))
+    assert shifted[OUTPUT_NAMES.index("body.y")] != 0.0
+    fmu.exitInitializationMode()
+    assert fmu.getReal(read) == shifted
+    close(fmu)
+    fresh = make(md, unzipdir, vr, {"cargo.shift_y": 0.1}, {"track.curvature[1]": 1 / 600}, name="fresh")
+    assert fresh.getReal(read) == shifted
+    close(fresh)
+    assert shifted != native.output_vector().tolist()      # the curvature input did act
+
+
 def test_communication_step_size_does_not_change_results(md, unzipdir, vr):
     q11 = vr["wheel.Q[1].left"]
     a = make(md, unzipdir, vr, inputs={"track.eta_v[1].left": 1e-3})

@@ -330,6 +330,7 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._mode = INSTANTIATED
         self._t0 = 0.0
         self._sim = None
+        self._initial = None                 # (knowns, Simulator) made in Initialization Mode
         self._stepper = None                 # the model's SharedStep while armed
         self._step_table = np.zeros(self._sim_mod.kn.TABLE_SIZE if self._sim_mod else 2, np.int64)
         self._failure = None                 # why the run cannot go on (text), or None
@@ -381,6 +382,45 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._begin()
         if self._mode == INSTANTIATED:
             self._mode = INITIALISING
+            self._flags[READY] = 0           # gets of outputs come to get_real: _initial_outputs
+
+    def _knowns(self):
+        """The inputs and parameters set so far, as bytes (what the initial outputs depend on)."""
+        return self._values[:OUT_LO].tobytes() + self._values[OUT_HI:].tobytes()
+
+    def _initial_simulator(self):
+        """(the Simulator at the initial equilibrium of the inputs and parameters set so far, None)
+        or (None, why it cannot be made); the last one made is reused while they are unchanged."""
+        knowns = self._knowns()
+        if self._initial is not None and self._initial[0] == knowns:
+            return self._initial[1], None
+        values = dict(zip(self._param_names, self._values[OUT_HI:].tolist()))
+        try:
+            params = self._pkg.Parameters(values)
+        except self._pkg.ParameterError as exc:
+            return None, f"invalid parameter: {exc}"
+        try:
+            sim = self._sim_mod.Simulator(params, self._track())
+        except ValueError as exc:
+            return None, f"invalid initial input: {exc}"
+        except RuntimeError as exc:
+            return None, f"no static equilibrium: {exc}"
+        self._initial = (knowns, sim)
+        return sim, None
+
+    def _initial_outputs(self):
+        """Initialization Mode: the outputs at the initial equilibrium into the buffer (FMI 2.0
+        lets a host read them before exitInitializationMode; OMSimulator reads position.s)."""
+        if self._load_error:
+            self._error(f"outputs unavailable: {self._failure}")
+            return
+        sim, why = self._initial_simulator()
+        if sim is None:
+            self._error(f"initial outputs unavailable: {why}")
+            return
+        self._sim = sim
+        self._publish_outputs()
+        self._flags[READY] = 0               # the next get asks again: a known may change before it
 
     def exit_initialization_mode(self):
         self._begin()
@@ -389,19 +429,10 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
                 self._error(f"initialisation refused: {self._failure}")
                 self._mode = FAILED_INIT
                 return
-            values = dict(zip(self._param_names, self._values[OUT_HI:].tolist()))
-            try:
-                params = self._pkg.Parameters(values)
-            except self._pkg.ParameterError as exc:
-                self._init_failed(f"invalid parameter: {exc}")
-                return
-            try:
-                sim = self._sim_mod.Simulator(params, self._track())
-            except ValueError as exc:
-                self._init_failed(f"invalid initial input: {exc}")
-                return
-            except RuntimeError as exc:
-                self._init_failed(f"no static equilibrium: {exc}")
+            sim, why = self._initial_simulator()
+            self._initial = None
+            if sim is None:
+                self._init_failed(why)
                 return
             self._sim = sim
             self._flags[INPUTS_SET] = 0
@@ -512,6 +543,10 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         self._begin()
         vals = self._values
         try:
+            if self._mode == INITIALISING:
+                if any(map(self._is_output.__getitem__, vrs)):
+                    self._initial_outputs()
+                return vals[list(vrs)].tolist()
             if self._flags[STALE]:              # no bridge to compute them
                 self._publish_outputs()
             if not self._flags[READY] and any(map(self._is_output.__getitem__, vrs)):
