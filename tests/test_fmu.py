@@ -402,6 +402,13 @@ def test_outputs_in_initialization_mode_are_the_initial_equilibriums(md, unzipdi
     shifted = fmu.getReal(read)
     native = Simulator(Parameters({"cargo.shift_y": 0.1}))
     assert shifted[OUTPUT_NAMES.index("body.y")] != 0.0
+    # an FMU state taken there is one before initialisation, restorable, with outputs that
+    # follow the knowns as before
+    state = fmu.getFMUstate()
+    fmu.setReal([vr["cargo.shift_y"]], [0.0])
+    fmu.setFMUstate(state)
+    fmu.freeFMUstate(state)
+    assert fmu.getReal(read) == shifted
     fmu.exitInitializationMode()
     assert fmu.getReal(read) == shifted
     close(fmu)

@@ -418,8 +418,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         if sim is None:
             self._error(f"initial outputs unavailable: {why}")
             return
-        self._sim = sim
-        self._publish_outputs()
+        # not self._sim: the instance is not initialised (no step, no simulator in its FMU state)
+        sim.publish(self._values, self._out_index, OUT_LO, self._flags)
         self._flags[READY] = 0               # the next get asks again: a known may change before it
 
     def exit_initialization_mode(self):
@@ -647,8 +647,8 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
             self._flags[INPUTS_SET] = int(bool(state["inputs_set"]))
             self._failure = state["failure"]
             self._bridge_note = state["bridge"]
-            if sim_state is None:
-                self._flags[READY] = 1
+            if sim_state is None:            # in Initialization Mode the outputs come from get_real
+                self._flags[READY] = int(self._mode != INITIALISING)
             else:
                 self._publish_outputs()
             self._arm()
