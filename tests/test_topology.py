@@ -63,6 +63,42 @@ def test_rigid_motion_of_the_suspension_deforms_no_element(translation, rotation
         assert d[model.element_names.index(name)] == pytest.approx(0.0, abs=1e-12), name
 
 
+@pytest.mark.parametrize("radius, cant", [(600.0, 0.1), (-350.0, 0.0)])
+def test_pedestals_in_a_curve_follow_the_chord_geometry(radius, cant):
+    """Three-piece bogie on a steady curve. Each wheelset's yaw ψ_w is seen from its own
+    tangent, turned by κa_m (a_m = ±ℓ₁) against the bogie's, so against the bolster it is
+    ψ_w + κa_m − ψ_i, and its axle box at s_j b has moved along the side frame's pedestal by
+    Δx = s_j b (ψ_w + κa_m − ψ_i) (side frame − axle box). A wheelset parallel to its bolster
+    (the square bogie) leaves every pedestal undeformed, a radial one (ψ_w = 0) has moved
+    each by s_j b κ a_m; with the side frames square to the bolster, Δx = −s_j b times the
+    adapters' yaw deformation ψ_fi − (ψ_w + κa_m), an element written independently."""
+    m, p = THREE_PIECE, P
+    kappa, b, l1 = 1 / radius, p["suspension.half_spacing"], p["bogie.half_wheelbase"]
+    c = np.concatenate([[kappa] * 4, [cant] * 4])
+    rng = np.random.default_rng(19)
+    for square in (True, False, None):
+        q = np.zeros(m.n)
+        for i in range(2):
+            q[tp.bogie_yaw(i)] = q[tp.frame_yaw(i)] = rng.uniform(-3e-3, 3e-3)
+        for w in range(4):
+            i, a_m = w // 2, m.layout.wheelset_offset[w % 2]
+            q[tp.wheelset_yaw(w)] = {True: q[tp.bogie_yaw(i)] - kappa * a_m, False: 0.0,
+                                     None: rng.uniform(-3e-3, 3e-3)}[square]
+        d = m.B @ q + m.E @ c
+        for w in range(4):
+            i, a_m = w // 2, m.layout.wheelset_offset[w % 2]
+            for j, s_j in enumerate(tp.SIDES):
+                dx = d[m.element_names.index(f"axlebox_x[{w + 1},{j + 1}]")]
+                dyaw = d[m.element_names.index(f"axlebox_yaw[{w + 1},{j + 1}]")]
+                expected = s_j * b * (q[tp.wheelset_yaw(w)] + kappa * a_m - q[tp.bogie_yaw(i)])
+                assert dx == pytest.approx(expected, abs=1e-12)
+                assert dx == pytest.approx(-s_j * b * dyaw, abs=1e-12)
+                if square:
+                    assert dx == pytest.approx(0.0, abs=1e-12)
+                elif square is False:
+                    assert dx == pytest.approx(s_j * b * (kappa * a_m - q[tp.bogie_yaw(i)]), abs=1e-12)
+
+
 def test_cargo_securing_deformation_uses_body_yaw_and_roll():
     """Δ_g = y_g ± ℓ_g ψ_g − y − (A_x ± ℓ_g) ψ + (h_g − h_b) θ (eqs. 11-12 corrected)."""
     Ax, lg = P["cargo.shift_x"], P["securing.half_spacing"]

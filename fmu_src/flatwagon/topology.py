@@ -228,6 +228,9 @@ class Layout:
             kap_mean = 0.5 * (src.kappa + dst.kappa)
             droll = src.roll(half_rail) - dst.roll(half_rail)
             T = np.zeros((6, NC))
+            # dst's tangent is turned by κd against src's: a point beside the track lies
+            # ahead in dst by its lateral offset times κd (the pedestals' deformation in a curve)
+            T[X] = kap_mean * d * P[1]
             T[Y] = -kap_mean * d * (xi - d / 2) - P[2] * droll
             T[Z] = P[1] * droll
             T[ROLL] = droll
@@ -252,7 +255,7 @@ class Layout:
         cargo_m.J[Y, CARGO_Y] = 1.0
         cargo_m.J[YAW, CARGO_YAW] = 1.0
         sh = shift(body_st, cargo_st, np.array([Ax, Ay, hg]))
-        cargo_m.T[[Z, ROLL]] = sh[[Z, ROLL]]
+        cargo_m.T[[X, Z, ROLL]] = sh[[X, Z, ROLL]]
         cargo = Body("cargo", p["cargo.mass"], (p["cargo.inertia_x"], p["cargo.inertia_y"], p["cargo.inertia_z"]),
                      np.array([Ax, Ay, hg]), cargo_st, cargo_m,
                      z_hessian=rot_body.T @ point_z_hessian(r_g) @ rot_body)
