@@ -137,6 +137,11 @@ def test_stability_verb_refuses_a_bad_kick(tmp_path, capsys):
     assert "--kick = 30.0 mm" in capsys.readouterr().err
 
 
+def test_sensitivity_refuses_an_unknown_parameter_before_any_run(tmp_path, capsys):
+    assert main(["stability", "--out", str(tmp_path), "--sensitivity", "--parameters", "pedestal.friction,side_bearer.gap"]) == 2
+    assert "--parameters = 'pedestal.friction,side_bearer.gap': pedestal.friction not a parameter" in capsys.readouterr().err
+
+
 def test_grid_bisection_brackets_a_known_threshold_with_few_runs(monkeypatch):
     """critical_speed_on_grid against a stand-in kick_run whose motion decays below 83 km/h:
     on the 8-speed grid 50–120 km/h the bracket is (80, 90) km/h from at most 2 + ⌈log₂ 7⌉ = 5

@@ -16,10 +16,13 @@ import time
 from pathlib import Path
 
 from flatwagon import Parameters
+from flatwagon.parameters import TABLE
+
+TABLE_NAMES = {p.name for p in TABLE}
 
 from ..studies.figures import plot_stability
-from ..studies.stability import (DECAY_RATE, KMH, METHODS, cases, sensitivity, sensitivity_table, stability_study,
-                                 write_runs)
+from ..studies.stability import (DECAY_RATE, KMH, METHODS, SENSITIVITY, cases, sensitivity, sensitivity_table,
+                                 stability_study, write_runs)
 
 
 def _floats(text):
@@ -59,6 +62,9 @@ def add_parser(sub):
     p.add_argument("--sensitivity", action="store_true",
                    help="instead of the grid: the empty and the loaded centred wagon with each estimated parameter "
                         "that moves the critical speed at x0.5 and x2 (sensitivity.md, sensitivity.json)")
+    p.add_argument("--parameters", metavar="LIST", default=",".join(SENSITIVITY),
+                   help="with --sensitivity: the parameters varied, comma-separated (default: every estimated one "
+                        "that moves the critical speed, %(default)s)")
     p.add_argument("--distance", type=float, default=500.0,
                    help="irregular stretch (ORE B176 low) before the ideal track, m (default %(default)s)")
     p.add_argument("--params", default=None, help="parameters TOML (default: the defaults)")
@@ -104,7 +110,12 @@ def _methods(text: str) -> tuple:
 
 def _sensitivity(args, base, options, methods) -> int:
     t0 = time.time()
-    rows = sensitivity(base, methods=methods, workers=args.workers, **options)
+    names = tuple(n.strip() for n in args.parameters.split(",") if n.strip())
+    unknown = [n for n in names if n not in TABLE_NAMES]
+    if unknown or not names:
+        raise ValueError(f"--parameters = {args.parameters!r}: {', '.join(unknown) or 'empty'} not a parameter "
+                         f"(the estimated ones that move the critical speed: {', '.join(SENSITIVITY)})")
+    rows = sensitivity(base, names, methods=methods, workers=args.workers, **options)
     wall = time.time() - t0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

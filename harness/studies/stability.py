@@ -518,7 +518,7 @@ def write_runs(rows, path):
 SENSITIVITY = ("central.preslip_stiffness_z", "central.preslip_stiffness_y", "central.preslip_stiffness_yaw",
                "centre_plate.preslip_stiffness", "pedestal.preslip_stiffness", "central.stiffness_yaw",
                "central.wedge_lever", "centre_plate.friction_coefficient", "side_bearer.friction_coefficient",
-               "side_bearer.gap", "pedestal.clearance")
+               "side_bearer.gap", "pedestal.clearance", "pedestal.friction_coefficient")
 
 
 def sensitivity(base: Parameters | None = None, parameters=SENSITIVITY, factors=(0.5, 2.0),
