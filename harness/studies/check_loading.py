@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -193,10 +194,14 @@ def check_loading(plan: dict, speed_max: float, *, quick=False, workers=None, sc
     lim = Limits(limits)
     prog = Programme(plan, speed_max, quick, limits)
     t0 = time.perf_counter()
-    rows = run_sweep(prog, fmu, workers=workers, scheduler=scheduler, client=client, progress=progress)
-    for r in rows:
-        if r.get("case") == "stability" and r.get("assess.verdict") is not None:
-            add_criterion(r, hunting(plan, r["speed_kmh"], quick))
+    # the stability case's native runs here while the workers run the FMU's, not after them
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pending = {c["speed_kmh"]: pool.submit(hunting, plan, c["speed_kmh"], quick)
+                   for c in prog.points if c["case"] == "stability"}
+        rows = run_sweep(prog, fmu, workers=workers, scheduler=scheduler, client=client, progress=progress)
+        for r in rows:
+            if r.get("case") == "stability" and r.get("assess.verdict") is not None:
+                add_criterion(r, pending[r["speed_kmh"]].result())
     wall = time.perf_counter() - t0
     rule_crit = rules(plan, params, lim)
     res = {"plan": plan, "speed_max_kmh": speed_max, "quick": quick, "runs": len(rows), "wall_time_s": wall,

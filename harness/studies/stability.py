@@ -125,13 +125,19 @@ def observe(sim: Simulator, duration: float, scale: float, inputs=None) -> Run:
     return Run(speed, "decays" if decays else "limit cycle", a_end, trend, duration)
 
 
-def kick_run(params: Parameters, speed: float, kick: float = 5e-3, duration: float = 20.0) -> Run:
-    """One run at constant `speed` (m/s) on perfect tangent track for `duration` (s) after all
-    four wheelsets and both side-frame pairs are displaced laterally by `kick` (m) from the
-    equilibrium (kicked_state)."""
+def kicked_run(params: Parameters, speed: float, kick: float = 5e-3, duration: float = 20.0) -> tuple:
+    """(Run, Simulator): one run at constant `speed` (m/s) on perfect tangent track for
+    `duration` (s) after all four wheelsets and both side-frame pairs are displaced laterally by
+    `kick` (m) from the equilibrium (kicked_state), and the Simulator at its end (a ramp-down
+    carries on from it)."""
     sim = Simulator(params.replace(speed=speed))
     kicked_state(sim, kick)
-    return observe(sim, duration, kick)
+    return observe(sim, duration, kick), sim
+
+
+def kick_run(params: Parameters, speed: float, kick: float = 5e-3, duration: float = 20.0) -> Run:
+    """The Run of kicked_run."""
+    return kicked_run(params, speed, kick, duration)[0]
 
 
 def at_speed(sim: Simulator, speed: float) -> Simulator:
@@ -161,17 +167,15 @@ class Fold:
 
 
 def ramp_down(params: Parameters, v_start: float, v_min: float = 40 * KMH, step: float = 10 * KMH,
-              tol: float = 2 * KMH, kick: float = 5e-3, duration: float = 20.0, speeds=None) -> Fold:
+              tol: float = 2 * KMH, kick: float = 5e-3, duration: float = 20.0, speeds=None, start=None) -> Fold:
     """Step-down method: a limit cycle is started at `v_start` (m/s) by a kick, then the speed
     is stepped down by `step`, each speed for `duration` (s), the Simulator's state carried
     from speed to speed, until the motion decays; bisection between the last two speeds (from
     the state at the higher one) narrows the fold, the speed below which no limit cycle
     exists, to `tol`. On a subcritical bifurcation it lies below the speed where the rest
     position loses stability. `speeds` (m/s): step down through these instead, no bisection
-    (the fold bracketed between two of them)."""
-    sim = Simulator(params.replace(speed=v_start))
-    kicked_state(sim, kick)
-    run = observe(sim, duration, kick)
+    (the fold bracketed between two of them). `start`: the kicked_run at v_start, if already run."""
+    run, sim = start or kicked_run(params, v_start, kick, duration)
     runs = [run]
     if run.verdict != "limit cycle":
         return Fold(None, (None, v_start), runs)
@@ -345,7 +349,7 @@ def bracketed(lo: float | None, hi: float, runs: list) -> CriticalSpeed:
 
 
 def critical_speed_on_grid(params: Parameters, speeds, kick: float = 5e-3, duration: float = 20.0,
-                           method: str = "kick", distance: float = 500.0) -> CriticalSpeed:
+                           method: str = "kick", distance: float = 500.0, top=None) -> CriticalSpeed:
     """The critical speed bracketed between two neighbours of the grid `speeds` (m/s, sorted).
     Methods "kick" and "irregular" by bisection: the two ends first, then, if the lowest
     decays and the highest does not, halving the index interval; 2 + ⌈log₂(n − 1)⌉ runs at most
@@ -354,14 +358,23 @@ def critical_speed_on_grid(params: Parameters, speeds, kick: float = 5e-3, durat
     throughout, a lowest speed that does not decay means no decay anywhere (conservative if the
     highest did decay). Unlike the upward scan of critical_speed, this can miss a window of
     the other verdict. Method "ramp": a limit cycle kicked at the highest speed, stepped down
-    the grid with its state (ramp_down) until it dies; no limit cycle there: decay throughout."""
+    the grid with its state (ramp_down) until it dies; no limit cycle there: decay throughout.
+    `top`: a dict that holds the kicked_run at the highest speed once run, which kick and ramp
+    share (lowest_on_grid)."""
     speeds = [float(v) for v in speeds]
     if not speeds or any(b <= a for a, b in zip(speeds, speeds[1:])) or speeds[0] <= 0:
         raise ValueError(f"speeds must be positive and increasing (m/s), got {speeds!r}")
+
+    def top_run():
+        if "run" not in top:
+            top["run"] = kicked_run(params, speeds[-1], kick, duration)
+        return top["run"]
+
     if method == "ramp":
         steps = [b - a for a, b in zip(speeds, speeds[1:])]
         fold = ramp_down(params, speeds[-1], v_min=speeds[0], step=max(steps, default=1.0), tol=min(steps, default=1.0),
-                         kick=kick, duration=duration, speeds=speeds)
+                         kick=kick, duration=duration, speeds=speeds,
+                         start=None if top is None else top_run())
         if fold.speed is None:
             return CriticalSpeed(None, (speeds[0], speeds[-1]), fold.runs)
         return CriticalSpeed(fold.speed, fold.bracket, fold.runs)
@@ -370,8 +383,11 @@ def critical_speed_on_grid(params: Parameters, speeds, kick: float = 5e-3, durat
     runs = []
 
     def decays(i):
-        runs.append(kick_run(params, speeds[i], kick, duration) if method == "kick"
-                    else irregular_run(params, speeds[i], distance, duration))
+        if method == "kick" and top is not None and i == len(speeds) - 1:
+            runs.append(top_run()[0])
+        else:
+            runs.append(kick_run(params, speeds[i], kick, duration) if method == "kick"
+                        else irregular_run(params, speeds[i], distance, duration))
         return runs[-1].verdict == "decays"
 
     lo, hi = 0, len(speeds) - 1     # indices: decays at lo, not at hi
@@ -409,8 +425,10 @@ def lowest(by_method: dict) -> tuple[str | None, CriticalSpeed]:
 
 def lowest_on_grid(params: Parameters, speeds, methods=METHODS, **options) -> tuple[str | None, CriticalSpeed, dict]:
     """critical_speed_on_grid by each of `methods` (options: kick, duration, distance) and the
-    lowest of them (lowest): (its method, its CriticalSpeed, {method: CriticalSpeed})."""
-    by_method = {m: critical_speed_on_grid(params, speeds, method=m, **options) for m in methods}
+    lowest of them (lowest): (its method, its CriticalSpeed, {method: CriticalSpeed}). Kick and
+    ramp both start with the kick at the highest speed: one run for both."""
+    top = {}
+    by_method = {m: critical_speed_on_grid(params, speeds, method=m, top=top, **options) for m in methods}
     return (*lowest(by_method), by_method)
 
 
