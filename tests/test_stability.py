@@ -137,6 +137,23 @@ def test_stability_verb_refuses_a_bad_kick(tmp_path, capsys):
     assert "--kick = 30.0 mm" in capsys.readouterr().err
 
 
+def test_kick_and_ramp_share_their_kick_at_the_top_speed(monkeypatch):
+    """lowest_on_grid: the ramp-down starts with the kick method's run at the grid's top speed
+    (the same run: one kicked_run there, not two); the irregular stretch runs on its own."""
+    calls = []
+
+    def fake_kicked(params, v, kick, duration):
+        calls.append(v)
+        return st.Run(v, "decays", 0.0, 0.0, duration), None
+    monkeypatch.setattr(st, "kicked_run", fake_kicked)
+    monkeypatch.setattr(st, "irregular_run", lambda params, v, distance, duration: st.Run(v, "decays", 0.0, 0.0,
+                                                                                         duration))
+    speeds = [99 * st.KMH, 160 * st.KMH]
+    _, cs, by = st.lowest_on_grid(Parameters(), speeds)
+    assert sorted(calls) == speeds and cs.speed is None
+    assert by["ramp"].runs == [by["kick"].runs[-1]] and len(by["irregular"].runs) == 2
+
+
 def test_sensitivity_refuses_an_unknown_parameter_before_any_run(tmp_path, capsys):
     assert main(["stability", "--out", str(tmp_path), "--sensitivity", "--parameters", "pedestal.friction,side_bearer.gap"]) == 2
     assert "--parameters = 'pedestal.friction,side_bearer.gap': pedestal.friction not a parameter" in capsys.readouterr().err
