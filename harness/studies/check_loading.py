@@ -187,7 +187,8 @@ def check_loading(plan: dict, speed_max: float, *, quick=False, workers=None, sc
                   fmu="dist/FlatWagon.fmu", out=None, progress=True, limits: dict | None = None) -> dict:
     """Run the programme for `plan` (parameter name -> value) up to speed_max (km/h) on a new
     LocalCluster of `workers`, the cluster at `scheduler`, or a given dask `client`; `limits`
-    overrides the criteria's limits (harness/run/limits.py). With `out`, writes the runs' table,
+    overrides the criteria's limits (harness/run/limits.py); the stability case's native runs
+    (hunting) go in a thread of this process meanwhile. With `out`, writes the runs' table,
     check_loading.json and the verdict chart verdict.png there."""
     from flatwagon import Parameters
     params = Parameters(plan)
