@@ -92,6 +92,70 @@ def test_held_force_propagator_is_the_exact_solution():
     assert v == pytest.approx(de, rel=1e-11)
 
 
+def _held_wheel_run(contact, H, duration, k_H=1.45e9, Q0=1.1e5, lift=2e-5):
+    """The rail of one wheel in LumpedTrack against a wheel held still, exchanged as a master
+    does: the wheel's Hertz force Q = Q0 + k_H (z_held − z_w) from the rail displacement z_held
+    it held over its last step (the track's output at the previous communication point), the
+    track advancing with it held. The rail starts at rest in its static state under Q0, the
+    wheel `lift` above the rail's position there. Returns the track, the rail's z at the
+    communication points and the wheel's z_w."""
+    track = LumpedTrack({"coupling.contact_stiffness": contact})
+    x, Y = np.zeros(4), np.zeros(8)
+    track.set_static(x, np.full(8, Q0), Y)
+    z_w = track.z[0] + lift
+    held, zs = track.z[0], [track.z[0]]
+    for k in range(int(round(duration / H))):
+        Q = Q0 + k_H * (held - z_w)
+        held = track.motion(x)[0][0]
+        track.advance((k + 1) * H, x, np.full(8, Q), Y)
+        zs.append(track.motion(x)[0][0])
+    return track, np.array(zs), z_w
+
+
+def _rail_on_two_springs(track, t, z0, z_w, k_H=1.45e9, Q0=1.1e5):
+    """The monolithic solution: the rail mass m on the track spring k_z and dashpot c and on the
+    Hertz spring k_H to the still wheel, m z'' + c z' + (k_z + k_H) z = −Q0 + k_H z_w, from
+    rest at z0: a damped oscillation about z_eq = (−Q0 + k_H z_w)/(k_z + k_H)."""
+    m, c, k_z = track.vertical[0], track.vertical[1], track.params["track.stiffness_z"]
+    K = k_z + k_H
+    z_eq = (-Q0 + k_H * z_w) / K
+    a, wd = c / (2 * m), np.sqrt(K / m - (c / (2 * m)) ** 2)
+    e0 = z0 - z_eq
+    return z_eq + np.exp(-a * t) * (e0 * np.cos(wd * t) + a * e0 / wd * np.sin(wd * t))
+
+
+@pytest.mark.parametrize("H", [1e-4, 4e-4])
+def test_implicit_contact_spring_is_the_monolithic_contact_against_a_still_wheel(H):
+    """coupling.contact_stiffness k_c = k_H: the track applies −Q − k_c (z − z_held) over its
+    step, and with the wheel still, Q = Q0 + k_H (z_held − z_w), that is −Q0 − k_H (z − z_w),
+    the monolithic contact force at every instant whatever H: the co-simulation is the closed
+    form of the rail on its track spring and the Hertz spring, to rounding (relative to the
+    oscillation's amplitude), also at steps far beyond the explicit exchange's limit."""
+    track, z, z_w = _held_wheel_run(1.45e9, H, 0.02)
+    t = H * np.arange(z.size)
+    want = _rail_on_two_springs(track, t, z[0], z_w)
+    amplitude = np.abs(want - want[-1]).max()
+    assert amplitude > 1e-6
+    assert np.abs(z - want).max() < 1e-9 * amplitude
+
+
+def test_explicit_exchange_converges_at_first_order_to_the_implicit_contact_spring():
+    """k_c = 0, the wheel force held over the step: an explicit, delayed contact spring; as H
+    shrinks it converges at first order (order printed) to the same monolithic solution that
+    the implicit contact spring gives at any step."""
+    errors = []
+    for H in (1e-5, 5e-6, 2.5e-6):
+        track, z, z_w = _held_wheel_run(0.0, H, 0.005)
+        t = H * np.arange(z.size)
+        every = int(round(1e-5 / H))        # compare at the common points
+        want = _rail_on_two_springs(track, t[::every], z[0], z_w)
+        errors.append(np.abs(z[::every] - want).max() / np.abs(want - want[0]).max())
+    orders = np.log2(np.array(errors[:-1]) / errors[1:])
+    print(f"explicit contact: relative errors {[f'{e:.3g}' for e in errors]}, orders {orders.round(2)}")
+    assert 0.01 < errors[0] < 0.5
+    assert np.all((0.8 < orders) & (orders < 1.3))
+
+
 @pytest.fixture(scope="module")
 def curve_runs():
     """The internal-track run of the paper's curve entry and the co-simulations with LumpedTrack
