@@ -278,3 +278,21 @@ def test_run_in_fades_the_irregularities_in_with_consistent_rates():
     baseline = rate_error(plain)          # table slopes against linear interpolation of the table
     assert baseline < 5e-2
     assert rate_error(faded) < 2 * baseline + 1e-3
+
+
+@pytest.mark.parametrize("irregular, run_in", [(False, None), (True, None), (True, (10.0, 20.0))])
+def test_scalar_fmu_inputs_equal_the_vectorised_ones(irregular, run_in):
+    """fmu_inputs_at (TrackLayout.fmu's evaluation, one position per call) is the same
+    arithmetic as fmu_inputs in scalar floats: equal bit for bit over a run from before the
+    layout's start to past its end, through the steps at joints (a curve right after a tangent),
+    the clothoid, the run-in and the ends of the irregularity table (tolerance stated: 1e-15
+    of each input's peak, for a libm cos that rounds apart from numpy's)."""
+    layout = TrackLayout([("tangent", 20.0), ("curve", 15.0, -500.0, 0.05), ("transition", 30.0, 400.0, 0.1),
+                          ("curve", 60.0, 400.0, 0.1)], start=-30.0)
+    track = Track(layout, Irregularities(140.0, "FRA-6", seed=3) if irregular else None, run_in)
+    s = np.linspace(-40.0, 160.0, 4001)
+    want = track.fmu_inputs(s, X_W)
+    got = np.array([track.fmu_inputs_at(x, X_W) for x in s])
+    peak = np.abs(want).max(axis=0)
+    assert np.all(np.abs(got - want) <= 1e-15 * peak)
+    assert np.count_nonzero(peak) == (24 if irregular else 8)

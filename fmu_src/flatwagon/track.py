@@ -30,6 +30,7 @@ measured-track CSV (`MeasuredIrregularities`, format in docs/track.md).
 """
 from __future__ import annotations
 
+import bisect
 import csv
 import math
 import re
@@ -596,6 +597,48 @@ class Track:
             fade = self.fade(sw, slope=False)[..., None]                               # (..., 4, 1)
             out[..., 8:16] = (fade * val[..., 0:2]).reshape(sw.shape[:-1] + (8,))
             out[..., 16:24] = (fade * val[..., 2:4]).reshape(sw.shape[:-1] + (8,))
+        return out
+
+    def fmu_inputs_at(self, s_centre: float, wheelset_x) -> list[float]:
+        """fmu_inputs at one position as a list, in scalar Python arithmetic: the same operations
+        as np.interp, _Profiles.sample and fade on floats (equal to fmu_inputs to 1e-15 of the
+        values' size, tests/test_track.py; bisection instead of numpy's calls, whose per-call
+        overhead, some 100 µs for the four wheelsets, was TrackLayout.fmu's cost per step)."""
+        tables = getattr(self, "_scalar_tables", None)
+        if tables is None:
+            lay, irr = self.layout, self.irregularities
+            tables = self._scalar_tables = (
+                lay.s.tolist(), lay.kappa.tolist(), lay.cant.tolist(),
+                None if irr is None else (float(irr.s[0]), float(irr.ds), irr.table[:, :4].tolist()),
+                self.run_in)
+        xs, kappa, cant, irr, run_in = tables
+        last = len(xs) - 1
+        out = [0.0] * 24
+        s_centre = float(s_centre)
+        for w, x in enumerate(map(float, wheelset_x)):      # floats: numpy scalars are slower
+            sw = s_centre + x
+            j = bisect.bisect_right(xs, sw) - 1
+            if j < 0:
+                out[w], out[4 + w] = kappa[0], cant[0]
+            elif j >= last:
+                out[w], out[4 + w] = kappa[last], cant[last]
+            else:
+                x0, dx = xs[j], xs[j + 1] - xs[j]
+                out[w] = (kappa[j + 1] - kappa[j]) / dx * (sw - x0) + kappa[j]
+                out[4 + w] = (cant[j + 1] - cant[j]) / dx * (sw - x0) + cant[j]
+            if irr is not None:
+                s0, ds, table = irr
+                u = (sw - s0) / ds
+                i = min(max(int(u), 0), len(table) - 2)
+                f = min(max(u - i, 0.0), 1.0)
+                (zl, zr, yl, yr), (zl1, zr1, yl1, yr1) = table[i], table[i + 1]
+                c = 1.0
+                if run_in is not None:
+                    v = min(max((sw - run_in[0]) / run_in[1], 0.0), 1.0)
+                    c = 0.5 * (1 - math.cos(math.pi * v))
+                k = 8 + 2 * w
+                out[k], out[k + 1] = c * (zl + (zl1 - zl) * f), c * (zr + (zr1 - zr) * f)
+                out[k + 8], out[k + 9] = c * (yl + (yl1 - yl) * f), c * (yr + (yr1 - yr) * f)
         return out
 
 

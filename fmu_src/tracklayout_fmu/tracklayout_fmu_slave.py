@@ -229,7 +229,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
         s = float(self._values[VR_S])
         if not math.isfinite(s):
             raise ValueError(f"position.s = {s!r} is not finite")
-        self._values[VR_OUT:VR_OUT + N_OUT] = [float(x) for x in track.fmu_inputs(start + s, x_w)]
+        self._values[VR_OUT:VR_OUT + N_OUT] = track.fmu_inputs_at(start + s, x_w)
         self._stale = False
 
     def get_real(self, vrs):
