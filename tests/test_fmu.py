@@ -220,6 +220,8 @@ def test_declared_dependencies_are_what_the_slave_does(md, unzipdir, vr, fmu_pat
     assert all(not deps for deps in stepping.values())
     assert all(deps <= set(inputs) | parameters for deps in initial.values())
     assert not initial["position.s"]        # TrackLayout reads it: else a loop at initialisation
+    # FlexTrack reads wheelset.s: on the geometry alone, else a loop through the rail inputs
+    assert all(initial[f"wheelset.s[{w}]"] == {"wagon.half_base", "bogie.half_wheelbase"} for w in range(1, 5))
     # a left-hand curve with cant and irregularities, and another wagon, against the default
     curve = {n: 1 / 600 if "curvature" in n else 0.05 if "superelevation" in n else 5e-4 * (-1) ** k
              for k, n in enumerate(inputs)}
@@ -229,7 +231,7 @@ def test_declared_dependencies_are_what_the_slave_does(md, unzipdir, vr, fmu_pat
     moved = make(md, unzipdir, vr, changed, curve, name="deps1")
     at_rest, in_curve = plain.getReal(read), moved.getReal(read)
     for name, a, b in zip(OUTPUT_NAMES, at_rest, in_curve):
-        if not initial[name]:
+        if not initial[name] & (set(changed) | set(curve)):
             assert a == b, name
     assert sum(a != b for a, b in zip(at_rest, in_curve)) > 50       # the knowns did act
     # no direct feedthrough: the curve's inputs on the wagon at rest move nothing before a step

@@ -141,6 +141,10 @@ N_IN, N_OUT = len(INPUTS), len(OUTPUTS)
 # 0 at initialisation whatever the inputs and parameters: the equilibrium holds the longitudinal
 # coordinate at its start value (model.equilibrium), and position.s = speed * t + body.x
 START_FIXED_OUTPUTS = ("body.x", "position.s")
+# and so wheelset.s[w] = position.s ± ℓ ± ℓ₁ on the geometry alone: a track model that reads its
+# rail at the wheelsets (FlexTrack) then closes no loop through the wagon's initial rail inputs
+START_GEOMETRY_OUTPUTS = tuple(f"wheelset.s[{w}]" for w in range(1, 5))
+GEOMETRY_PARAMETERS = ("wagon.half_base", "bogie.half_wheelbase")
 NO_RATES = [0.0] * 16                        # irregularity rates: estimated by the Simulator
 OUT_LO, OUT_HI = N_IN, N_IN + N_OUT          # value references: inputs, outputs, parameters
 
@@ -771,9 +775,10 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
 
         # outputs: no direct feedthrough (computed from the state reached with the inputs
         # held over the step). At initialisation they follow the static equilibrium on the
-        # track the inputs describe, and the parameters; START_FIXED_OUTPUTS on neither. A
-        # host that builds its initialisation graph from these lists (OMSimulator) then sees
-        # no loop through TrackLayout, which position.s feeds.
+        # track the inputs describe, and the parameters; START_FIXED_OUTPUTS on neither,
+        # START_GEOMETRY_OUTPUTS on the geometry's parameters only. A host that builds its
+        # initialisation graph from these lists (OMSimulator) then sees no loop through
+        # TrackLayout, which position.s feeds, nor through FlexTrack, which wheelset.s feeds.
         structure = root.find("ModelStructure")
         outputs = structure.find("Outputs")
         for unknown_el in outputs:
@@ -781,11 +786,13 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         variables = list(root.find("ModelVariables"))
         knowns = " ".join(str(k + 1) for k, sv in enumerate(variables)
                           if sv.get("causality") in ("input", "parameter"))
+        geometry = " ".join(str(k + 1) for k, sv in enumerate(variables) if sv.get("name") in GEOMETRY_PARAMETERS)
         initial = SubElement(structure, "InitialUnknowns")
         for unknown_el in outputs:
             name = variables[int(unknown_el.get("index")) - 1].get("name")
             SubElement(initial, "Unknown", index=unknown_el.get("index"),
-                       dependencies="" if name in START_FIXED_OUTPUTS else knowns)
+                       dependencies="" if name in START_FIXED_OUTPUTS
+                       else geometry if name in START_GEOMETRY_OUTPUTS else knowns)
         return root
 
 
