@@ -45,7 +45,8 @@ def _current(path, kind, needs_cache):
 
 @pytest.fixture(scope="session")
 def built(tmp_path_factory):
-    """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu, "flextrack": FlexTrack.fmu}, lean: dist/
+    """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu, "flextrack": FlexTrack.fmu, "lumpedtrack":
+    LumpedTrack.fmu}, lean: dist/
     when built lean from the current sources, else built once into a session temp folder (which
     FLATWAGON_TEST_REBUILD=1 forces)."""
     import os
@@ -60,7 +61,8 @@ def built(tmp_path_factory):
     fmus = {}
     for key, kind, make, needs_cache in (("wagon", build.FLATWAGON, build.build_fmu, True),
                                          ("track", build.TRACKLAYOUT, build.build_track_fmu, False),
-                                         ("flextrack", build.FLEXTRACK, build.build_flextrack_fmu, False)):
+                                         ("flextrack", build.FLEXTRACK, build.build_flextrack_fmu, False),
+                                         ("lumpedtrack", build.LUMPEDTRACK, build.build_lumpedtrack_fmu, False)):
         path = dist / f"{kind.identifier}.fmu"
         if os.environ.get("FLATWAGON_TEST_REBUILD") != "1" and _current(path, kind, needs_cache):
             fmus[key] = path

@@ -10,7 +10,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from flatwagon.flextrack import FlexTrack
-from flatwagon_harness.fmu.build import FLEXTRACK_REFERENCE_XML, build_flextrack_fmu, check_reference
+from flatwagon_harness.fmu.build import FLEXTRACK_REFERENCE_XML, check_reference
 from leaks import garbage_modules, slave_classes
 from test_fmu import Log, close, make
 
@@ -24,8 +24,8 @@ PARAMS = {"segment.length": 60.0}
 
 
 @pytest.fixture(scope="module")
-def fmu_path(tmp_path_factory):
-    return build_flextrack_fmu(tmp_path_factory.mktemp("flextrack") / "FlexTrack.fmu")
+def fmu_path(built):
+    return built["flextrack"]        # the session's build (conftest.py)
 
 
 @pytest.fixture(scope="module")

@@ -327,24 +327,36 @@ def test_ssp_passes_fmpy_schema_and_fmu_validation(wagon_fmu, track_fmu, short_s
     assert 'startElement="FlatWagon" startConnector="position.s" endElement="TrackLayout"' in ssd
 
 
-def test_ssp_has_no_loop_in_the_graph_hosts_order_their_exchanges_by(short_ssps, tmp_path):
+@pytest.fixture(scope="module")
+def flextrack_ssp(built, tmp_path_factory):
+    from flatwagon_harness.fmu.ssp import build_flextrack_ssp
+    return build_flextrack_ssp(tmp_path_factory.mktemp("flex") / "WagonOnFlexTrack.ssp", DEFAULT_SCENARIO,
+                               built["wagon"], built["track"], built["flextrack"])
+
+
+@pytest.mark.parametrize("which", ["track", "flextrack", "lumpedtrack"])
+def test_ssp_has_no_loop_in_the_graph_hosts_order_their_exchanges_by(which, request, tmp_path):
     """The SSD's connections and the FMUs' ModelStructure (an unknown without `dependencies`
     depends on every input) are the graphs a master orders its exchanges by, at
-    initialisation (InitialUnknowns) and in steps (Outputs): both acyclic, so no host solves
-    the wagon-track connection as an algebraic loop (OMSimulator iterated one before
-    FlatWagon declared its initial unknowns' dependencies)."""
+    initialisation (InitialUnknowns) and in steps (Outputs): both acyclic in the three SSPs, so
+    no host solves a connection as an algebraic loop (OMSimulator iterated the wagon-track one
+    before FlatWagon declared its initial unknowns' dependencies, and the wagon-FlexTrack one,
+    36 variables: rail.z -> the wagon's wheelset.s -> FlexTrack's rail.z, before wheelset.s
+    was declared to depend on the geometry alone)."""
     from fmpy.ssp.ssd import find_components, read_ssd
-    ssp = short_ssps["irregular"][0]
+    ssp = {"track": lambda: request.getfixturevalue("short_ssps")["irregular"][0],
+           "flextrack": lambda: request.getfixturevalue("flextrack_ssp"),
+           "lumpedtrack": lambda: request.getfixturevalue("lumped_runs")[2]}[which]()
     ssd = read_ssd(str(ssp))
     edges = {}
     with zipfile.ZipFile(ssp) as z:
         for comp in find_components(ssd.system):
             md = read_model_description(z.extract(comp.source, tmp_path))
-            inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+            knowns = [v.name for v in md.modelVariables if v.causality in ("input", "parameter")]
             for section in ("outputs", "initialUnknowns"):
                 graph = edges.setdefault(section, {})
                 for u in getattr(md, section):
-                    deps = inputs if u.dependencies is None else [v.name for v in u.dependencies]
+                    deps = knowns if u.dependencies is None else [v.name for v in u.dependencies]
                     for d in deps:
                         graph.setdefault(f"{comp.name}.{d}", set()).add(f"{comp.name}.{u.variable.name}")
     for graph in edges.values():
@@ -425,16 +437,15 @@ def test_libcosim_runs_the_ssp_file_and_agrees_with_flatwagon_run(short_ssps):
     _compare(time, values, native, 6e-2)
 
 
-def test_wagon_on_flextrack_ssp_runs_in_three_masters(built, tmp_path):
+def test_wagon_on_flextrack_ssp_runs_in_three_masters(flextrack_ssp):
     """dist/WagonOnFlexTrack.ssp (FlatWagon with its external track, FlexTrack, TrackLayout):
     fmpy's schema validation, then 20 ms of the paper's curve start (H = 1e-4 s, FLEX_STEP) in
     this module's Jacobi master, in libcosim from the SSP file alone and in fmpy's simulate_ssp:
     all run, starting at rest on the track loaded statically (FlexTrack's reference loads); the
     first two agree (the same Jacobi exchange) to 1e-9 of the wheel load; fmpy's, whose first
     step passes zeros (the track starts a step later), stays within 5 % of the static load."""
-    from flatwagon_harness.fmu.ssp import FLEX_STEP, build_flextrack_ssp
-    ssp = build_flextrack_ssp(tmp_path / "WagonOnFlexTrack.ssp", DEFAULT_SCENARIO, built["wagon"], built["track"],
-                              built["flextrack"])
+    from flatwagon_harness.fmu.ssp import FLEX_STEP
+    ssp = flextrack_ssp
     assert validate_ssp(ssp) == []
     times, ours = run_ssp(ssp, stop_time=0.02, step_size=FLEX_STEP, output_interval=0.01, master="jacobi")
     q = ours["FlatWagon.wheel.Q[1].left"]
@@ -443,3 +454,86 @@ def test_wagon_on_flextrack_ssp_runs_in_three_masters(built, tmp_path):
     assert theirs["FlatWagon.wheel.Q[1].left"][-1] == pytest.approx(q[-1], rel=1e-9)
     fmpy_q = run_ssp_fmpy(ssp, stop_time=0.02, step_size=FLEX_STEP)["FlatWagon.wheel.Q[1].left"]
     assert np.max(np.abs(fmpy_q - q[0])) < 0.05 * q[0]
+
+
+# the paper's curve entry (60 m clothoid to R = 600 m, 100 mm cant, perfect track), the front
+# wheelset 0.5 m before the clothoid at t = 0; the wagon's solver step the finest communication
+# step, so that every run takes the same solver steps
+CURVE_ENTRY = """
+name = "curve entry"
+[run]
+speed_kmh = 80.0
+duration = 0.2
+start = -5.285
+communication_step = 0.0001
+output_interval = 0.01
+[parameters.cargo]
+shift_x = 0.77
+shift_y = 0.1
+[parameters.solver]
+step = 2.5e-5
+[[track.segments]]
+type = "tangent"
+length = 1.0
+[[track.segments]]
+type = "transition"
+length = 60.0
+radius = 600.0
+cant = 0.1
+[[track.segments]]
+type = "curve"
+length = 100.0
+radius = 600.0
+cant = 0.1
+"""
+LUMPED_STEPS = (1e-4, 5e-5, 2.5e-5)
+LUMPED_SIGNALS = ("wheel.Q[1].left", "wheel.Y[1].right", "wheelset.y[1]", "cargo.force[1]")
+
+
+@pytest.fixture(scope="module")
+def lumped_runs(built, tmp_path_factory):
+    """WagonOnLumpedTrack.ssp for the curve entry at three communication steps, run in libcosim
+    from the SSP files alone (0.2 s each), and the internal-track run of the same scenario."""
+    pytest.importorskip("libcosimpy")
+    from flatwagon_harness.fmu.ssp import build_lumpedtrack_ssp
+    d = tmp_path_factory.mktemp("lumped")
+    (d / "entry.toml").write_text(CURVE_ENTRY)
+    runs = {}
+    for H in LUMPED_STEPS:
+        ssp = build_lumpedtrack_ssp(d / f"entry_{H:g}.ssp", d / "entry.toml", built["wagon"], built["track"],
+                                    built["lumpedtrack"], step=H)
+        runs[H] = run_ssp_libcosim(ssp, output_interval=0.01, outputs=LUMPED_SIGNALS)
+    return runs, run_fmu(built["wagon"], load_scenario(d / "entry.toml")), ssp
+
+
+@pytest.mark.parametrize("name", LUMPED_SIGNALS)
+def test_wagon_on_lumpedtrack_ssp_converges_at_first_order_to_the_internal_track(lumped_runs, name):
+    """FlatWagon (track.model = 1) and LumpedTrack.fmu, the internal track's elements as an FMU,
+    through the SSP in libcosim (Jacobi, zero-order hold; TrackLayout's inputs also one step
+    late): first order in the communication step H, the differences of successive halvings
+    falling by 2 (order printed). The first-order extrapolated limit differs from the internal-
+    track run by what the models differ in: the Hertz spring in series with the track spring
+    (k_z/k_H = 4.8 %, the internal wheel carries its rail rigidly) and the start, the wagon's
+    equilibrium on rigid rails with the track preloaded under it (reference.Q, reference.Y)
+    instead of the coupled equilibrium: the rails' static sag and spread (1.5-1.8 mm, 0.2 mm)
+    are not under the wagon, as if the internal track had them as a constant irregularity (the
+    wheel loads 48 N apart at rest, the wagon 0.2 mm further right: displacements are compared
+    from their first sample), and over this short run the wagon's response to the clothoid's
+    start differs by up to 0.9 kN in the wheel load (measured: 0.7 % of the peak in Q, 1.6 % in
+    Y, 3.4 % in cargo.force, a signal through zero, 0.7 % in wheelset.y): within 5 % of each
+    signal's peak (max |difference| / max |signal|, as test_ssp's other comparisons; the Jacobi
+    masters' bound against `flatwagon run` is 6 %)."""
+    runs, internal, _ = lumped_runs
+    x = [runs[H][1][f"FlatWagon.{name}"] for H in LUMPED_STEPS]
+    for H in LUMPED_STEPS:
+        assert runs[H][0] == pytest.approx(internal.time[1:], abs=1e-9)
+    d1, d2 = np.max(np.abs(x[0] - x[1])), np.max(np.abs(x[1] - x[2]))
+    order = np.log2(d1 / d2)
+    want = internal.outputs[name][1:]
+    if name == "wheelset.y[1]":
+        x, want = [v - v[0] for v in x], want - want[0]
+    peak = np.max(np.abs(want))
+    gap = np.max(np.abs(2 * x[2] - x[1] - want)) / peak
+    print(f"{name}: differences {d1:.3g}, {d2:.3g} -> order {order:.2f}; limit vs internal {gap:.2%} of {peak:.3g}")
+    assert 0.7 < order < 1.6
+    assert gap < 0.05

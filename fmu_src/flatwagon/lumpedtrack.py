@@ -7,8 +7,8 @@ Coupled to the wagon with an external track (track.model = 1), the pair is the i
 model with Hertz's contact stiffness in series with k_z (docs/fmu.md): the co-simulation's
 check against the monolithic run (tests/test_cosimulation.py).
 
-The step API is FlexTrack's (set_static, advance, motion; positions are taken and ignored:
-the rail masses travel with their wheels). Each mass is integrated exactly under the force
+The step API is FlexTrack's (set_static, start_coupled, advance, motion; positions are taken
+and ignored: the rail masses travel with their wheels, so no output depends on an input). Each mass is integrated exactly under the force
 held over a call (zero-order hold, as a Co-Simulation master holds it): the state (x, ẋ, 1)
 advances by the exponential of its linear system, so the coupling is the only error.
 """
@@ -18,9 +18,10 @@ import math
 
 import numpy as np
 
-from .flextrack import N_WHEELS, N_WHEELSETS
 from .parameters import BY_NAME as WAGON_PARAMETERS
 from .parameters import ParameterError, _p
+
+N_WHEELSETS, N_WHEELS = 4, 8    # as flextrack.py's (which needs numba; the FMU of this one does not)
 
 # the wagon's own track parameters, same names, defaults and ranges
 TABLE = tuple(WAGON_PARAMETERS[name] for name in ("track.stiffness_z", "track.stiffness_y", "track.dissipation",
@@ -30,7 +31,13 @@ TABLE = tuple(WAGON_PARAMETERS[name] for name in ("track.stiffness_z", "track.st
        "wheel force follows the rail's own vertical displacement with it from the displacement the "
        "wagon held when it computed the force (the wheel held where it was); 0: the force held. Any value converges to the same coupled solution as the step shrinks; "
        "the wagon's Hertz stiffness (FlatWagon's hertz_stiffness) makes the coupling stable at far longer "
-       "steps (docs/ssp.md)"),)
+       "steps (docs/ssp.md)"),) + tuple(
+    _p(f"reference.{q}[{w}].{side}", "", "N", 0.0, "N", lo, 1e6,
+       f"static {what} force of wheel {w} {side} that `start_coupled` puts the track under (at the first step), "
+       f"the {axis} outputs then measured from that static state (as FlexTrack's reference.Q); all reference "
+       "loads 0: the loads given at the start")
+    for q, what, axis, lo in (("Q", "vertical", "vertical", 0.0), ("Y", "lateral", "lateral", -1e6))
+    for w in range(1, 5) for side in ("left", "right"))
 BY_NAME = {p.name: p for p in TABLE}
 
 
@@ -82,6 +89,11 @@ class LumpedTrack:
         # the rail's displacement at the last communication point but one: what the wagon held
         # over its last step, when it computed the force it hands over now (no direct feedthrough)
         self._z_held = np.zeros(N_WHEELS)
+        self.reference, self.reference_y = (np.array([p[f"reference.{q}[{w}].{side}"] for w in range(1, 5)
+                                                      for side in ("left", "right")]) for q in "QY")
+        self._z_offset = np.zeros(N_WHEELS)   # what motion's z and y are measured from (start_coupled)
+        self._y_offset = np.zeros(N_WHEELS)
+        self._pending_start = False
         self.t = 0.0
         self._propagators: dict = {}
 
@@ -102,12 +114,30 @@ class LumpedTrack:
         self.dz, self.dy = np.zeros(N_WHEELS), np.zeros(N_WHEELS)
         self._z_held = self.z.copy()
 
+    def start_coupled(self, positions, Q, Y):
+        """The start of a coupled run, as FlexTrack's: with reference loads the track is put under
+        them statically at the first advance that brings wheel loads and `rail.z` and `rail.y` are
+        measured from there (zero until then): the wagon's equilibrium on rails at zero is then
+        the coupled one, its static lateral forces (the treads' gauge-spreading Q·tan γ) included;
+        without, set_static under Q, Y."""
+        if self.reference.any() or self.reference_y.any():
+            self._pending_start = True
+        else:
+            self.set_static(positions, Q, Y)
+
     def advance(self, t_end, positions, Q, Y):
         """From self.t to t_end (s) with the wheel forces held."""
         interval = t_end - self.t
         if not (math.isfinite(interval) and interval >= 0):
             raise ValueError(f"advance: t_end = {t_end!r} s must be finite and not before t = {self.t!r} s")
         Fz, Fy = self._forces(positions, Q, Y)
+        if self._pending_start:
+            if not np.any(np.asarray(Q, float)):     # no wheel loads yet (fmpy's first step): wait at the reference
+                self.t = t_end
+                return
+            self._pending_start = False
+            self.set_static(positions, self.reference, self.reference_y)
+            self._z_offset, self._y_offset = self.z.copy(), self.y.copy()
         Fz = Fz + self.contact * self._z_held     # −Q − k_c (z − z_held): k_c is in the vertical stiffness
         self._z_held = self.z.copy()
         if interval > 0:
@@ -123,5 +153,6 @@ class LumpedTrack:
         self.t = t_end
 
     def motion(self, positions):
-        """(z, dz, y, dy) of the rail at the eight wheels (m, m/s)."""
-        return self.z.copy(), self.dz.copy(), self.y.copy(), self.dy.copy()
+        """(z, dz, y, dy) of the rail at the eight wheels (m, m/s; z and y from the static state under
+        the reference loads when given, else from the unloaded track)."""
+        return self.z - self._z_offset, self.dz.copy(), self.y - self._y_offset, self.dy.copy()

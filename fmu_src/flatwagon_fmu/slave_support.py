@@ -1,4 +1,4 @@
-"""What the FMU slaves (FlatWagon, TrackLayout, FlexTrack) do about pythonfmu's instantiation, so that
+"""What the FMU slaves (FlatWagon, TrackLayout, FlexTrack, LumpedTrack) do about pythonfmu's instantiation, so that
 an instance cycle (instantiate ... fmi2FreeInstance) leaves nothing behind.
 
 The build (harness/fmu/build.py) ships this file next to each slave as `<slave module>_support.py`
@@ -37,12 +37,15 @@ state of the other FMU (or another build) is refused by its contents.
 import ctypes
 import importlib.util
 import json
+import math
 import os
 import re
 import sys
+import traceback
 import zlib
 
-from pythonfmu import Fmi2Slave
+import numpy as np
+from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
 
@@ -226,3 +229,187 @@ class StatusAndStubs:
 
     def terminate(self):
         self._begin()
+
+# -- a track model's slave (FlexTrack, LumpedTrack): wheel forces in, rail motion out -------------
+TRACK_STATUS_ADDRESS_VR = 0x7FFFFFF0
+TRACK_VALUES_ADDRESS_VR = 0x7FFFFFF1  # "values kinds flags count 0 0 0": the value buffer the status bridge answers from
+TRACK_LIFECYCLE_VR = 0x7FFFFFF2   # the status bridge's note (set_string); kept, though there are no FMU states
+KIND_INPUT, FLAG_READY, N_FLAGS = 1, 0, 5      # as status_bridge.c's KIND_INPUT, FLAG_READY and its flags
+W, J = range(1, 5), ("left", "right")
+WHEELS = [f"[{w}].{j}" for w in W for j in J]           # wheel order 2(w-1) + j, as the models'
+INPUT_NAMES = [f"wheelset.s[{w}]" for w in W] + [f"rail.Q{x}" for x in WHEELS] + [f"rail.Y{x}" for x in WHEELS]
+OUTPUT_NAMES = [f"rail.{q}{x}" for q in ("z", "vz", "y", "vy") for x in WHEELS]
+N_IN, N_OUT = len(INPUT_NAMES), len(OUTPUT_NAMES)
+VR_S, VR_Q, VR_Y, VR_OUT, VR_PAR = 0, 4, 12, N_IN, N_IN + N_OUT
+
+
+class RailTrack(StatusAndStubs):
+    """Mixin of a track model's slave (before Fmi2Slave in its bases): the variables and the life
+    cycle of a model with FlexTrack's step API (start_coupled, advance, motion) and a parameter
+    TABLE, the class `model_class` of the private package resources/<model_dir>/ named in
+    resources/<build_info>. Inputs `wheelset.s[w]`, `rail.Q[w].side`, `rail.Y[w].side`, outputs
+    `rail.z|vz|y|vy[w].side`, the table's parameters (fixed). No FMU states.
+
+    The status bridge answers fmi2GetReal from the value buffer while flags[READY] is up (a host
+    such as OMSimulator gets, and records, one variable per call: through Python each costs
+    microseconds), and takes fmi2SetReal of the forces (kind input: they act on the outputs
+    only through the next step, which reads them from the buffer) and, when no output depends
+    on them (`positions_feed_through` false: LumpedTrack), of the positions too; any other set
+    comes here and lowers the flag, as a step does; the next get computes the outputs here."""
+    build_info = model_dir = model_class = None     # set by the slave class
+    positions_feed_through = True                   # the outputs depend directly on wheelset.s
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        drop_repeated_path()
+        self._status_word = np.zeros(1, np.int32)
+        self._begin()
+        self._load_error = None
+        table = ()
+        try:
+            self._info, self._pkg = load_package(self.resources, self.build_info, self.model_dir)
+            table = self._pkg.TABLE
+            self.version = self._info.get("version")
+        except Exception:
+            self._load_error = traceback.format_exc()
+        self._table = table
+        # never re-bound: the accessors and the status bridge hold them
+        self._values = np.array([0.0] * (N_IN + N_OUT) + [p.default for p in table])
+        self._kinds = np.zeros(len(self._values), np.int8)
+        self._kinds[VR_Q:VR_Y + 8] = KIND_INPUT
+        if not self.positions_feed_through:
+            self._kinds[VR_S:VR_S + 4] = KIND_INPUT
+        self._flags = np.zeros(N_FLAGS, np.int32)
+        self._track = None
+        self._stale = True
+        self._failure = None
+        self._bridge_note = ""
+        for name in INPUT_NAMES:
+            self._reg(Real(name, causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
+                           start=0.0, description=self._describe(name)))
+        for name in OUTPUT_NAMES:
+            self._reg(Real(name, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
+                           initial=Fmi2Initial.calculated, description=self._describe(name)))
+        for p in table:
+            self._reg(Real(p.name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
+                           initial=Fmi2Initial.exact, description=f"{p.description} [{p.range_text()}]"))
+        if self._load_error:
+            self._error(f"the track model could not be loaded from the FMU resources:\n{self._load_error}")
+
+    @staticmethod
+    def _describe(name):
+        if name.startswith("wheelset.s"):
+            return "track position of the wheelset (its contact points)"
+        q, rest = name.split("[")
+        w, _, side = rest.partition("].")
+        what = {"rail.Q": "vertical force of the wheel on the rail (positive downward)",
+                "rail.Y": "lateral force of the wheel on the rail (positive to the left)",
+                "rail.z": "rail vertical displacement at the contact point (up)",
+                "rail.vz": "rail vertical velocity at the contact point (up)",
+                "rail.y": "rail lateral displacement at the contact point (left)",
+                "rail.vy": "rail lateral velocity at the contact point (left)"}[q]
+        return f"{what}, wheelset {w} {side} wheel"
+
+    def _reg(self, var):
+        var.getter, var.setter = accessors(self._values, len(self.vars))
+        self.register_variable(var, nested=False)
+
+    @property
+    def _stale(self):
+        """The outputs in the value buffer are not those of the state and positions now."""
+        return not self._flags[FLAG_READY]
+
+    @_stale.setter
+    def _stale(self, stale):
+        self._flags[FLAG_READY] = 0 if stale else 1
+
+    # -- values ---------------------------------------------------------------------------
+    def _inputs(self):
+        v = self._values
+        return (np.array(v[VR_S:VR_S + 4]), np.array(v[VR_Q:VR_Q + 8]), np.array(v[VR_Y:VR_Y + 8]))
+
+    def _compute(self):
+        positions, _, _ = self._inputs()
+        z, dz, y, dy = self._track.motion(positions)
+        self._values[VR_OUT:VR_OUT + N_OUT] = np.concatenate((z, dz, y, dy))
+        self._stale = False
+
+    def get_real(self, vrs):
+        self._begin()
+        try:
+            if (self._stale and self._track is not None and self._failure is None
+                    and any(VR_OUT <= vr < VR_OUT + N_OUT for vr in vrs)):
+                self._compute()
+        except Exception as exc:
+            self._error(f"rail motion at wheelset.s = {self._values[VR_S:VR_S + 4]} m: {exc}")
+        vals = self._values
+        unknown = [vr for vr in vrs if not 0 <= vr < len(vals)]
+        if unknown:
+            self._error(f"get_real refused: no real variable with value reference {unknown[0] % 2**32}")
+        return [float(vals[vr]) if 0 <= vr < len(vals) else math.nan for vr in vrs]
+
+    def set_real(self, vrs, values):
+        self._begin()
+        for vr, x in zip(vrs, values):
+            if 0 <= vr < N_IN:
+                self._values[vr] = float(x)
+                self._stale = True
+            elif VR_PAR <= vr < len(self._values):
+                if self._track is not None:
+                    self._error(f"set_real refused: {self.vars[vr].name} is a fixed parameter after initialisation")
+                else:
+                    self._values[vr] = float(x)
+            else:
+                self._error(f"set_real refused: value reference {vr} is not an input or a real parameter")
+
+    def get_string(self, vrs):
+        self._begin()
+        shared = {TRACK_STATUS_ADDRESS_VR: str(self._status_word.ctypes.data), TRACK_LIFECYCLE_VR: self._bridge_note,
+                  TRACK_VALUES_ADDRESS_VR: (f"{self._values.ctypes.data} {self._kinds.ctypes.data} "
+                                            f"{self._flags.ctypes.data} {len(self._values)} 0 0 0")}
+        return [shared.get(vr, "") for vr in vrs]
+
+    def set_string(self, vrs, values):
+        self._begin()
+        for vr, x in zip(vrs, values):
+            if vr == TRACK_LIFECYCLE_VR:
+                self._bridge_note = str(x)
+            else:
+                self._error(f"set_string refused: no string variable with value reference {vr}")
+
+    # -- life cycle -----------------------------------------------------------------------
+    def exit_initialization_mode(self):
+        self._begin()
+        try:
+            if self._load_error:
+                raise RuntimeError("the track model could not be loaded (see the first message)")
+            params = {p.name: self._values[VR_PAR + k] for k, p in enumerate(self._table)}
+            track = getattr(self._pkg, self.model_class)(params)
+            track.start_coupled(*self._inputs())
+            self._track = track
+            self._compute()
+        except Exception as exc:
+            self._failure = f"initialisation failed: {exc}"
+            self._error(f"{self._failure}; the FMU cannot run with these values")
+
+    def do_step(self, current_time, step_size):
+        self._begin()
+        if self._failure is not None or self._track is None:
+            self._error(f"do_step refused: {self._failure or 'not initialised'}")
+            return False
+        try:
+            if not abs(current_time - self._track.t) <= 1e-9 * max(1.0, abs(current_time)):
+                raise ValueError(f"the host's time {current_time!r} s is not the FMU's {self._track.t!r} s")
+            self._track.advance(current_time + step_size, *self._inputs())
+            self._stale = True
+        except Exception as exc:
+            self._failure = f"step from t = {current_time!r} s by {step_size!r} s failed: {exc}"
+            self._error(self._failure)
+            return False
+        return True
+
+    def to_xml(self, model_options=None):
+        options = cosimulation_options(model_options, states=False)
+        if self._load_error:
+            raise RuntimeError(f"track model not loadable from {self.resources}:\n{self._load_error}")
+        return super().to_xml(options)

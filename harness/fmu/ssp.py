@@ -44,7 +44,7 @@ SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
 OSP = "http://opensimulationplatform.com/SSP/OSPAnnotations"
-WAGON, TRACK, FLEX = "FlatWagon", "TrackLayout", "FlexTrack"
+WAGON, TRACK, FLEX, LUMPED = "FlatWagon", "TrackLayout", "FlexTrack", "LumpedTrack"
 GEOMETRY = ("wagon.half_base", "bogie.half_wheelbase")
 
 
@@ -203,9 +203,9 @@ def _write_ssp(dest, ssd: str, fmus: dict, values: dict, what: str) -> Path:
     return dest
 
 
-# the communication step WagonOnFlexTrack.ssp needs: the Hertz spring across the exchange,
-# treated implicitly on FlexTrack's side (coupling.contact_stiffness), is stable at 1e-4 s
-# (docs/ssp.md, "The wagon on a track model")
+# the communication step WagonOnFlexTrack.ssp and WagonOnLumpedTrack.ssp need: the Hertz spring
+# across the exchange, treated implicitly on the track model's side (coupling.contact_stiffness),
+# is stable at 1e-4 s (docs/ssp.md, "The wagon on a track model")
 FLEX_STEP = 1e-4
 
 
@@ -213,45 +213,74 @@ def build_flextrack_ssp(dest="dist/WagonOnFlexTrack.ssp", scenario=DEFAULT_SCENA
                         track_fmu="dist/TrackLayout.fmu", flex_fmu="dist/FlexTrack.fmu", duration=None) -> Path:
     """Write the SSP of FlatWagon on an external track (track.model = 1), FlexTrack, with
     TrackLayout's curvature, cant and irregularities, for `scenario`: FlexTrack's segment
-    covers the wheelsets' positions over the run (`duration`, s, default the scenario's), its
-    contact stiffness is the wagon's Hertz stiffness, its reference loads the wagon's static
-    wheel loads, the communication step FLEX_STEP."""
+    covers the wheelsets' positions over the run (`duration`, s, default the scenario's), the
+    rest as `_track_model_ssp`."""
+    sc = _scenario(scenario)[0]
+    duration = sc.duration if duration is None else float(duration)
+    reach = float(max(abs(x) for x in sc.wheelset_x))
+    margin = 8.0 + 1.0                       # FlexTrack's segment.margin and a sleeper bay or so
+    segment = {"segment.start": ("Real", -reach - margin),
+               "segment.length": ("Real", sc.parameters["speed"] * duration + 2 * (reach + margin)),
+               "solver.step": ("Real", min(5e-4, FLEX_STEP))}
+    return _track_model_ssp(dest, scenario, wagon_fmu, track_fmu, flex_fmu, FLEX, "WagonOnFlexTrack", segment,
+                            FLEX_STEP, duration)
+
+
+def build_lumpedtrack_ssp(dest="dist/WagonOnLumpedTrack.ssp", scenario=DEFAULT_SCENARIO,
+                          wagon_fmu="dist/FlatWagon.fmu", track_fmu="dist/TrackLayout.fmu",
+                          lumped_fmu="dist/LumpedTrack.fmu", step=FLEX_STEP) -> Path:
+    """Write the SSP of FlatWagon on an external track (track.model = 1), LumpedTrack (the
+    wagon's internal track as a model of its own: the check against the monolithic model), with
+    TrackLayout's curvature, cant and irregularities, for `scenario`, at the communication step
+    `step` (default FLEX_STEP); LumpedTrack gets the scenario's track parameters, the rest as
+    `_track_model_ssp`."""
+    from flatwagon.lumpedtrack import TABLE
+    sc = _scenario(scenario)[0]
+    own = {p.name: ("Real", sc.parameters[p.name]) for p in TABLE if p.name in sc.overrides}
+    return _track_model_ssp(dest, scenario, wagon_fmu, track_fmu, lumped_fmu, LUMPED, "WagonOnLumpedTrack", own,
+                            step, sc.duration)
+
+
+def _track_model_ssp(dest, scenario, wagon_fmu, track_fmu, model_fmu, name, ssp_name, model_values, step,
+                     duration) -> Path:
+    """The SSP TrackLayout -> FlatWagon (track.model = 1) <-> the track model `name` (FlexTrack's
+    interface): `model_values` and the contact stiffness (the wagon's Hertz stiffness), the
+    reference loads (the wagon's static wheel loads, and lateral forces where the model has
+    reference.Y) and the inputs' start values (the wagon's at the start) in the track model's SSV."""
     from flatwagon.simulator import Simulator
     sc, text, csv = _scenario(scenario)
-    duration = sc.duration if duration is None else float(duration)
-    wagon_vars, track_vars, flex_vars = _variables(wagon_fmu), _variables(track_fmu), _variables(flex_fmu)
+    wagon_vars, track_vars, model_vars = _variables(wagon_fmu), _variables(track_fmu), _variables(model_fmu)
     wagon_params = {v.name for v in wagon_vars if v.causality == "parameter"}
     wagon_values = {k: ("Real", x) for k, x in sc.overrides.items() if k in wagon_params}
     wagon_values["track.model"] = ("Real", 1.0)
     params = sc.parameters.updated({"track.model": 1.0})
     wagon = Simulator(params)                # its equilibrium on straight track, the rails at zero
-    reach = float(max(abs(x) for x in sc.wheelset_x))
-    margin = 8.0 + 1.0                       # FlexTrack's segment.margin and a sleeper bay or so
-    flex_values = {"segment.start": ("Real", -reach - margin),
-                   "segment.length": ("Real", params["speed"] * duration + 2 * (reach + margin)),
-                   "solver.step": ("Real", min(5e-4, FLEX_STEP)),
-                   "coupling.contact_stiffness": ("Real", wagon.model.hertz_stiffness())}
+    values = dict(model_values)
+    values["coupling.contact_stiffness"] = ("Real", wagon.model.hertz_stiffness())
     # the track starts under the wagon's static wheel loads on the rails at zero, which are
     # where the wagon starts whatever a master passes it at initialisation (fmpy's: zeros)
-    flex_values.update({f"reference.Q{x}": ("Real", wagon.outputs()[f"rail.Q{x}"])
-                        for x in (f"[{w}].{j}" for w in range(1, 5) for j in ("left", "right"))})
+    wheels = [f"[{w}].{j}" for w in range(1, 5) for j in ("left", "right")]
+    # (and their lateral forces, the treads' gauge-spreading Q·tan γ, where the model takes them:
+    # LumpedTrack's reference.Y)
+    model_params = {v.name for v in model_vars if v.causality == "parameter"}
+    loads = [q for q in "QY" if f"reference.{q}[1].left" in model_params]
+    values.update({f"reference.{q}{x}": ("Real", wagon.outputs()[f"rail.{q}{x}"]) for q in loads for x in wheels})
     # and its inputs' start values the wagon's at the start: a master that steps before the first
     # exchange (fmpy's) holds them over the first step, instead of zero loads at zero
-    flex_values.update({f"rail.Q{x}": v for x, v in ((k[len("reference.Q"):], v) for k, v in flex_values.items()
-                                                     if k.startswith("reference.Q"))})
-    flex_values.update({f"wheelset.s[{w}]": ("Real", wagon.outputs()[f"wheelset.s[{w}]"]) for w in range(1, 5)})
+    values.update({f"rail.{q}{x}": ("Real", wagon.outputs()[f"rail.{q}{x}"]) for q in loads for x in wheels})
+    values.update({f"wheelset.s[{w}]": ("Real", wagon.outputs()[f"wheelset.s[{w}]"]) for w in range(1, 5)})
     track_values = {k: ("Real", sc.parameters[k]) for k in GEOMETRY}
     track_values["track.run_in"] = ("Real", (sc.track_info["irregularities"] or {}).get("run_in_m", 0.0))
     track_out = [v.name for v in track_vars if v.causality == "output"]
-    to_flex = [v.name for v in flex_vars if v.causality == "input"]
-    from_flex = [v.name for v in flex_vars if v.causality == "output"]
+    to_model = [v.name for v in model_vars if v.causality == "input"]
+    from_model = [v.name for v in model_vars if v.causality == "output"]
     connections = ([(TRACK, n, WAGON, n) for n in track_out] + [(WAGON, "position.s", TRACK, "position.s")]
-                   + [(WAGON, n, FLEX, n) for n in to_flex] + [(FLEX, n, WAGON, n) for n in from_flex])
-    ssd = _ssd("WagonOnFlexTrack", f"FlatWagon on FlexTrack along the track of scenario {sc.name}",
-               [(TRACK, track_vars), (WAGON, wagon_vars), (FLEX, flex_vars)], connections, FLEX_STEP, duration)
+                   + [(WAGON, n, name, n) for n in to_model] + [(name, n, WAGON, n) for n in from_model])
+    ssd = _ssd(ssp_name, f"FlatWagon on {name} along the track of scenario {sc.name}",
+               [(TRACK, track_vars), (WAGON, wagon_vars), (name, model_vars)], connections, step, duration)
     return _write_ssp(dest, ssd, {TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes(),
-                                  FLEX: Path(flex_fmu).read_bytes()},
-                      {WAGON: wagon_values, TRACK: track_values, FLEX: flex_values}, sc.name)
+                                  name: Path(model_fmu).read_bytes()},
+                      {WAGON: wagon_values, TRACK: track_values, name: values}, sc.name)
 
 
 def validate_ssp(ssp) -> list[str]:
