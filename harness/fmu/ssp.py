@@ -105,15 +105,20 @@ def _check_start(sc):
                          "irregularities in with track.irregularities.run_in (docs/scenarios.md)")
 
 
-def _annotations(step: float) -> tuple[str, str]:
+def _annotations(step: float, name: str, output_interval: float) -> tuple[str, str]:
     """(System annotation, DefaultExperiment annotation): OMSimulator's fixed-step master and
-    OSP's (libcosim) FixedStepAlgorithm, both at the scenario's communication step."""
+    OSP's (libcosim) FixedStepAlgorithm, both at the scenario's communication step, and
+    OMSimulator's result file <name>_res.mat with a row every output interval (its default, a
+    row per step flushed at once, cost it more than the FMUs' steps; docs/ssp.md)."""
     system = (f'    <ssd:Annotations>\n      <ssc:Annotation type="org.openmodelica">\n'
               f'        <oms:Annotations><oms:SimulationInformation><oms:FixedStepMaster description="oms-ma" '
               f'stepSize="{step!r}"/></oms:SimulationInformation></oms:Annotations>\n'
               f'      </ssc:Annotation>\n    </ssd:Annotations>\n')
     experiment = (f'    <ssd:Annotations>\n      <ssc:Annotation type="com.opensimulationplatform">\n'
                   f'        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step!r}"/></osp:Algorithm>\n'
+                  f'      </ssc:Annotation>\n      <ssc:Annotation type="org.openmodelica">\n'
+                  f'        <oms:Annotations><oms:SimulationInformation resultFile="{name}_res.mat" '
+                  f'loggingInterval="{output_interval!r}" bufferSize="100" signalFilter=".*"/></oms:Annotations>\n'
                   f'      </ssc:Annotation>\n    </ssd:Annotations>\n')
     return system, experiment
 
@@ -129,12 +134,13 @@ def _component(name, variables, causalities=("input", "output")):
             f'source="resources/{name}.ssv"/>\n        </ssd:ParameterBindings>\n      </ssd:Component>')
 
 
-def _ssd(name, description, components, connections, step, duration) -> str:
+def _ssd(name, description, components, connections, step, duration, output_interval) -> str:
     """SystemStructure.ssd: `components` (name, FMU variables) in that order, `connections`
-    (start element, connector, end element, connector), both tools' annotations at `step`."""
+    (start element, connector, end element, connector), both tools' annotations at `step`
+    (OMSimulator's result rows every `output_interval`)."""
     rows = [f'      <ssd:Connection startElement="{a}" startConnector={quoteattr(x)} '
             f'endElement="{b}" endConnector={quoteattr(y)}/>' for a, x, b, y in connections]
-    system_note, experiment_note = _annotations(step)
+    system_note, experiment_note = _annotations(step, name, output_interval)
     elements = "\n".join(_component(n, variables) for n, variables in components)
     return f'''<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="{SSD}" xmlns:ssc="{SSC}" xmlns:oms="{OMS}" xmlns:osp="{OSP}"
@@ -168,7 +174,8 @@ def build_ssp(dest="dist/WagonOnTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu
     track_values["track.run_in"] = ("Real", (sc.track_info["irregularities"] or {}).get("run_in_m", 0.0))
     connections = [(TRACK, n, WAGON, n) for n in track_in] + [(WAGON, "position.s", TRACK, "position.s")]
     ssd = _ssd("WagonOnTrack", "FlatWagon on the track of scenario " + sc.name,
-               [(TRACK, track_vars), (WAGON, wagon_vars)], connections, sc.communication_step, sc.duration)
+               [(TRACK, track_vars), (WAGON, wagon_vars)], connections, sc.communication_step, sc.duration,
+               sc.output_interval)
     return _write_ssp(dest, ssd, {TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes()},
                       {WAGON: wagon_values, TRACK: track_values}, sc.name)
 
@@ -277,7 +284,8 @@ def _track_model_ssp(dest, scenario, wagon_fmu, track_fmu, model_fmu, name, ssp_
     connections = ([(TRACK, n, WAGON, n) for n in track_out] + [(WAGON, "position.s", TRACK, "position.s")]
                    + [(WAGON, n, name, n) for n in to_model] + [(name, n, WAGON, n) for n in from_model])
     ssd = _ssd(ssp_name, f"FlatWagon on {name} along the track of scenario {sc.name}",
-               [(TRACK, track_vars), (WAGON, wagon_vars), (name, model_vars)], connections, step, duration)
+               [(TRACK, track_vars), (WAGON, wagon_vars), (name, model_vars)], connections, step, duration,
+               max(step, sc.output_interval))
     return _write_ssp(dest, ssd, {TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes(),
                                   name: Path(model_fmu).read_bytes()},
                       {WAGON: wagon_values, TRACK: track_values, name: values}, sc.name)
