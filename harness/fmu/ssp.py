@@ -114,11 +114,12 @@ def _annotations(step: float, name: str, output_interval: float) -> tuple[str, s
               f'        <oms:Annotations><oms:SimulationInformation><oms:FixedStepMaster description="oms-ma" '
               f'stepSize="{step!r}"/></oms:SimulationInformation></oms:Annotations>\n'
               f'      </ssc:Annotation>\n    </ssd:Annotations>\n')
-    experiment = (f'    <ssd:Annotations>\n      <ssc:Annotation type="com.opensimulationplatform">\n'
-                  f'        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step!r}"/></osp:Algorithm>\n'
-                  f'      </ssc:Annotation>\n      <ssc:Annotation type="org.openmodelica">\n'
+    # OMSimulator 3.0.0 reads the first Annotation of the DefaultExperiment only
+    experiment = (f'    <ssd:Annotations>\n      <ssc:Annotation type="org.openmodelica">\n'
                   f'        <oms:Annotations><oms:SimulationInformation resultFile="{name}_res.mat" '
                   f'loggingInterval="{output_interval!r}" bufferSize="100" signalFilter=".*"/></oms:Annotations>\n'
+                  f'      </ssc:Annotation>\n      <ssc:Annotation type="com.opensimulationplatform">\n'
+                  f'        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step!r}"/></osp:Algorithm>\n'
                   f'      </ssc:Annotation>\n    </ssd:Annotations>\n')
     return system, experiment
 
