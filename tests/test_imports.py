@@ -169,7 +169,7 @@ def test_the_fmu_slaves_import_beside_their_support_module():
     slaves = [str(p) for p in SLAVE_SCRIPTS if p != support]
     proc = subprocess.run([sys.executable, "-c", code, str(support), *slaves], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.count("imported") == len(slaves) == 3   # FlatWagon, TrackLayout, FlexTrack
+    assert proc.stdout.count("imported") == len(slaves) == 4   # FlatWagon, TrackLayout, FlexTrack, LumpedTrack
 
 
 # -- what the README and the docs name ----------------------------------------------------------
