@@ -15,9 +15,16 @@ chunk of each counts):
 Prints µs per step of each loop for both trees, their ratio (this tree / other) and the
 real-time factors.
 
+With --cases, both trees run the compiled loop on each of a list of contact cases (the same
+parameters in both), all interleaved, and it prints per case both trees' µs per step, their
+ratio, each tree's ratio to its own first case (the paper's profile) and the largest
+difference of the two trees' states and outputs after the same steps.
+
 Run: python benchmarks/ab_step.py OTHER_TREE [--steps N] [--chunks K] [--profile NAME]
-(default 6000 steps in 20 chunks; OTHER_TREE is a checkout's root directory; --profile runs
-this tree's model on that contact.profile, the other tree's on its defaults).
+[--cases LIST] (default 6000 steps in 20 chunks; OTHER_TREE is a checkout's root directory;
+--profile runs this tree's model on that contact.profile, the other tree's on its defaults;
+LIST: comma-separated PROFILE or PROFILE/CREEP_LAW, e.g. paper,gost_new_r65,gost_new_r65/1,
+or `all`: every contact.profile with creep law 0, then every pair with 1).
 """
 from __future__ import annotations
 
@@ -38,9 +45,10 @@ from perfdoc import take_option  # noqa: E402
 COMM_STEP = bench_fmu.COMM_STEP
 
 
-def loops(package: str, rows: np.ndarray, profile=None):
-    """(compiled, native): functions run(n) -> µs per step, each going on where it stopped;
-    `profile` a contact.profile of the model (default: the default parameters)."""
+def loops(package: str, rows: np.ndarray, profile=None, creep_law=None):
+    """(compiled, native, final): functions run(n) -> µs per step, each going on where it
+    stopped, and the states reached; `profile`, `creep_law`: contact.profile and
+    contact.creep_law of the model (default: the default parameters)."""
     fw = importlib.import_module(package)
     kn = importlib.import_module(package + ".kernels")
     simulator = importlib.import_module(package + ".simulator")
@@ -57,7 +65,8 @@ def loops(package: str, rows: np.ndarray, profile=None):
         return t
 
     def new_sim():
-        params = fw.Parameters() if profile is None else fw.Parameters({"contact.profile": profile})
+        given = {"contact.profile": profile, "contact.creep_law": creep_law}
+        params = fw.Parameters({k: x for k, x in given.items() if x is not None})
         return simulator.Simulator(params, fw.TrackInput(values=np.concatenate([rows[0], np.zeros(16)])))
 
     own, sim = new_sim(), new_sim()
@@ -92,11 +101,45 @@ def loops(package: str, rows: np.ndarray, profile=None):
     return compiled, native, final
 
 
+def parse_cases(text: str, profiles) -> list:
+    """[(profile, creep law)] of --cases (see the module's docstring)."""
+    if text == "all":
+        return [(p, 0) for p in profiles] + [(p, 1) for p in profiles[1:]]
+    cases = []
+    for item in text.split(","):
+        name, _, law = item.partition("/")
+        cases.append((name, int(law or 0)))
+    return cases
+
+
+def compare_cases(trees: dict, rows: np.ndarray, cases: list, steps: int, chunks: int):
+    """The compiled loop of every tree (package name -> label) on every case, interleaved."""
+    runs = {(label, case): loops(package, rows, *case) for case in cases for package, label in trees.items()}
+    chunk = steps // chunks
+    best = dict.fromkeys(runs, np.inf)
+    for _ in range(chunks):
+        for key, fns in runs.items():
+            best[key] = min(best[key], fns[0](chunk))
+    mine, theirs = trees.values()
+    print(f"{steps} steps of {COMM_STEP * 1e3:g} ms in {chunks} interleaved chunks (the best chunk counts), "
+          "compiled step with outputs, the same parameters in both trees")
+    print()
+    print(f"| contact.profile / creep_law | this tree µs/step | other µs/step | this / other | this / this on "
+          f"{cases[0][0]} | other / other on {cases[0][0]} | largest difference of states and outputs |")
+    print("|---|---|---|---|---|---|---|")
+    for case in cases:
+        a, b = best[mine, case], best[theirs, case]
+        diff = np.max(np.abs(runs[mine, case][2]() - runs[theirs, case][2]()))
+        print(f"| {case[0]} / {case[1]} | {a:.2f} | {b:.2f} | {a / b:.3f} | {a / best[mine, cases[0]]:.3f} | "
+              f"{b / best[theirs, cases[0]]:.3f} | {diff:.3g} |")
+
+
 def main(argv):
     argv = list(argv)
     steps = take_option(argv, "--steps", 6000, int)
     chunks = take_option(argv, "--chunks", 20, int)
     profile = take_option(argv, "--profile", None, str)
+    cases = take_option(argv, "--cases", None, str)
     if len(argv) != 1 or not (Path(argv[0]) / "fmu_src" / "flatwagon" / "kernels.py").is_file():
         raise SystemExit("usage: python benchmarks/ab_step.py OTHER_TREE [--steps N] [--chunks K] "
                          "(OTHER_TREE: a checkout with fmu_src/flatwagon)")
@@ -106,6 +149,11 @@ def main(argv):
         shutil.copytree(other / "fmu_src" / "flatwagon", Path(tmp) / "flatwagon_other",
                         ignore=shutil.ignore_patterns("__pycache__"))
         sys.path.insert(0, tmp)
+        if cases:
+            from flatwagon.parameters import PROFILES
+            compare_cases({"flatwagon": "this tree", "flatwagon_other": f"other ({other})"}, rows,
+                          parse_cases(cases, PROFILES), steps, chunks)
+            return
         trees = {"this tree": loops("flatwagon", rows, profile), f"other ({other})": loops("flatwagon_other", rows)}
         chunk = steps // chunks
         best = {(tree, j): np.inf for tree in trees for j in range(2)}

@@ -21,8 +21,12 @@ FMU, FlatWagon's own cost per step above the floor, and that cost over the nativ
 per step; then the targets of issue 10. With --write-doc the figures go into
 docs/performance.md (its section of this benchmark, headed by the command).
 
-Run: python benchmarks/bench_fmu.py [path/to/FlatWagon.fmu] [--duration S] [--write-doc]
-(default dist/FlatWagon.fmu, built first when missing; 10 s simulated per loop).
+With --contact PROFILE/LAW (e.g. gost_new_r65/1) the native loop and the fmpy 3-output loop
+run also with that contact.profile and contact.creep_law, interleaved with the others, and their
+real-time factors are printed against the same loops on the defaults.
+
+Run: python benchmarks/bench_fmu.py [path/to/FlatWagon.fmu] [--duration S] [--contact PROFILE/LAW]
+[--write-doc] (default dist/FlatWagon.fmu, built first when missing; 10 s simulated per loop).
 First line: the start-up of a freshly extracted FMU (instantiate, initialise, first step) in a
 new process.
 """
@@ -143,11 +147,14 @@ class FmpyLoop:
     """fmpy's FMU2Slave loop on one instance: set inputs, doStep, read as `mode` says; `run(n)`
     goes on for n more steps and returns their µs per step."""
 
-    def __init__(self, fmu: Fmu, rows: list, mode: str):
+    def __init__(self, fmu: Fmu, rows: list, mode: str, params: dict | None = None):
         from fmpy.fmi2 import FMU2Slave
         self.slave = FMU2Slave(guid=fmu.md.guid, unzipDirectory=fmu.unzip, instanceName="bench",
                                modelIdentifier=fmu.md.coSimulation.modelIdentifier)
         self.slave.instantiate()
+        if params:                                  # Real parameters by name, before initialisation
+            vr = {v.name: v.valueReference for v in fmu.md.modelVariables}
+            self.slave.setReal([vr[name] for name in params], [float(x) for x in params.values()])
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
         self.slave.setReal(fmu.inputs, rows[0])
@@ -243,10 +250,10 @@ def c_host_loops(fmu: Fmu, exe: Path, steps: int) -> dict | None:
 class NativeLoop:
     """Simulator.set_input_values + advance + output_vector; `run(n)` as FmpyLoop.run."""
 
-    def __init__(self, rows: list):
+    def __init__(self, rows: list, params: dict | None = None):
         from flatwagon import Parameters, TrackInput
         from flatwagon.simulator import Simulator
-        self.sim = Simulator(Parameters(), TrackInput(values=np.concatenate([rows[0], np.zeros(16)])))
+        self.sim = Simulator(Parameters(params or {}), TrackInput(values=np.concatenate([rows[0], np.zeros(16)])))
         self.rows, self.k = rows, 0
 
     def run(self, n: int) -> float:
@@ -284,6 +291,11 @@ def rtf(us):
 def main(argv):
     write_doc, argv = take_write_doc(argv)
     duration = take_option(argv, "--duration", 10.0)
+    contact = take_option(argv, "--contact", None, str)
+    if contact:
+        from flatwagon.parameters import PROFILES
+        name, _, law = contact.partition("/")
+        contact = {"contact.profile": PROFILES.index(name), "contact.creep_law": int(law or 0)}
     from flatwagon_harness.fmu.build import existing_or_built
     fmu_path = existing_or_built(argv[0] if argv else REPO / "dist" / "FlatWagon.fmu")
     steps = int(round(duration / COMM_STEP))
@@ -310,6 +322,9 @@ def main(argv):
         for mode, _ in modes:
             in_process[mode, "wagon"] = FmpyLoop(wagon, rows, mode)
             in_process[mode, "trivial"] = FmpyLoop(trivial, triv_rows, mode)
+        if contact:
+            in_process["native", "contact"] = NativeLoop(rows, contact)
+            in_process["3", "contact"] = FmpyLoop(wagon, rows, "3", contact)
         best = interleaved(in_process, steps)
         native = best["native"]
         loops = [(name, best[mode, "wagon"], best[mode, "trivial"]) for mode, name in modes]
@@ -360,6 +375,16 @@ def main(argv):
         say()
         say(f"one fmi2GetReal of one variable in the C host: FlatWagon {get1[0]:.0f} ns, "
             f"trivial pythonfmu FMU {get1[1]:.0f} ns")
+    if contact:
+        say()
+        say(f"with {', '.join(f'{k} = {x}' for k, x in contact.items())} (the same loops, interleaved with those above):")
+        say()
+        say("| loop | real-time factor | on the defaults | µs/step | on the defaults | ratio |")
+        say("|---|---|---|---|---|---|")
+        for key, name in ((("native", "contact"), "native"), (("3", "contact"), ("3", "wagon"))):
+            label = "native model loop" if key[0] == "native" else modes[0][1]
+            a, b = best[key], best[name]
+            say(f"| {label} | {rtf(a):.1f} | {rtf(b):.1f} | {a:.1f} | {b:.1f} | {a / b:.3f} |")
     say()
     say("targets (issue 10):")
     by = {name: w for name, w, _ in loops}

@@ -38,7 +38,7 @@ def _paper_table(p):
     table[:, 5:7] = 0.0
     header = np.zeros(kn.HEADER_SIZE)
     header[:7] = [t.u0, t.du, t.arrays.shape[2], 1, ct.ROLLS[0], ct.ROLLS[1] - ct.ROLLS[0], ct.ROLLS.size]
-    return table.ravel(), header
+    return ct.pack(table, t.du), header
 
 
 def test_lookup_reproduces_a_piecewise_cubic_exactly():

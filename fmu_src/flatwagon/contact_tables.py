@@ -49,10 +49,42 @@ def _shipped():
     return _SHIPPED
 
 
+# margin (m) of the intervals' lift bounds over the rounding of the lookup's arithmetic
+BOUND_MARGIN = 1e-9
+
+
+def pack(arr, du) -> np.ndarray:
+    """The step's table (kernels.contact_lookup) of a pair's (K, 8, n_u, n_ϑ) tables on a u grid
+    of step du (m): node by node (j, then m), at each the candidates' 8 quantities adjacent (a
+    lookup reads four runs of 8 values, not 24 values strewn over 6 quantities' tables), then per interval (lower nodes j, m)
+    and candidate the bound of its lift and its kind (kernels.CELL_*), 2K values, so that the
+    step skips a candidate that cannot press there without looking it up. The cubic Hermite on
+    [0, 1] is p0 h00 + p1 h01 + d0 h10 + d1 h11 with h00 + h01 = 1, h00, h01 ≥ 0, 0 ≤ h10 ≤ 4/27,
+    −4/27 ≤ h11 ≤ 0 (d = du·tan γ), and linear in ϑ: its range on an interval lies within the
+    bounds of both roll nodes' [min(p0, p1) − 4/27(|d0| + |d1|), max(p0, p1) + 4/27(|d0| + |d1|)]."""
+    K, _, nu, nth = arr.shape
+    lift, d = arr[:, 0], 4.0 / 27.0 * du * np.abs(arr[:, 1])
+    swing = d[:, :-1] + d[:, 1:]                              # over j → j + 1, at each roll node
+    hi = np.maximum(lift[:, :-1], lift[:, 1:]) + swing
+    lo = np.minimum(lift[:, :-1], lift[:, 1:]) - swing
+    hi = np.maximum(hi[:, :, :-1], hi[:, :, 1:]) + BOUND_MARGIN        # over m → m + 1
+    lo = np.minimum(lo[:, :, :-1], lo[:, :, 1:]) - BOUND_MARGIN
+    none = lift < kn.NO_CONTACT
+    none = none[:, :-1, :-1] | none[:, 1:, :-1] | none[:, :-1, 1:] | none[:, 1:, 1:]
+    floor = np.where(none, -np.inf, lo).max(axis=0)           # the highest candidate's lift is above it
+    if np.any((floor <= kn.NO_CONTACT) & ~none.all(axis=0)):
+        raise ValueError("a contact interval's lift bound is below kernels.NO_CONTACT")
+    kind = np.where(none, kn.CELL_NONE, np.where(hi < floor, kn.CELL_LOW, kn.CELL_TOP))
+    cells = np.full((nu, nth, 2 * K), kn.CELL_NONE)
+    cells[:-1, :-1, :K] = np.moveaxis(np.where(none, 0.0, hi), 0, -1)
+    cells[:-1, :-1, K:] = np.moveaxis(kind, 0, -1)
+    return np.concatenate([np.ascontiguousarray(np.transpose(arr, (2, 3, 0, 1))).ravel(), cells.ravel()])
+
+
 def step_arrays(params):
     """(table, header) of kernels.contact_lookup for the parameters' contact.profile: the
-    shipped pair's tables (table flattened), or for the paper's formula an empty table and a
-    header of zeros (the step does not read them)."""
+    shipped pair's tables (pack), or for the paper's formula an empty table and a header of
+    zeros (the step does not read them)."""
     name = profile_name(params)
     if name == "paper":
         return np.zeros(1), np.zeros(kn.HEADER_SIZE)
@@ -61,7 +93,7 @@ def step_arrays(params):
                              z["hertz_beta"], [-KALKER_X, 2 * KALKER_X / (kn.N_PATCH - 1)], z["kalker_c11"],
                              z["kalker_c22"]])
     assert header.size == kn.HEADER_SIZE
-    return np.ascontiguousarray(z[f"{name}.table"]).ravel(), header
+    return pack(z[f"{name}.table"], header[kn.HDR_DU]), header
 
 
 def pair_parameters(params):

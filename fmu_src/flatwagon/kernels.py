@@ -84,6 +84,9 @@ BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get
 # between call paths (and between a cold compile and one that links cached callees), and the
 # FMU's step must equal the Python API's bit for bit.
 kernel = njit(cache=True, _nrt=False)
+# the contact tables' small helpers, inlined into their callers: a call passes each array as its
+# seven fields and the results through memory, which cost more than a lookup's arithmetic
+inline_kernel = njit(cache=True, _nrt=False, inline='always')
 
 
 @kernel
@@ -145,15 +148,15 @@ N_TABLE_Q = 8   # quantities per candidate (contact_geometry.QUANTITIES)
 NO_CONTACT = -0.5  # m: a tabulated lift below it marks "no contact" (the tables write −1 m)
 
 
-@kernel
+@inline_kernel
 def table_position(header, u, th):
-    """Where (u, ϑ) falls on a table's grids: (status 1 above u_max else 0, base offset of
-    candidate 0's lift at the interval's lower nodes, t = (u − u_j)/du, wt = (ϑ − ϑ_m)/dϑ)."""
+    """Where (u, ϑ) falls on a table's grids: (status 1 above u_max else 0, index j·n_ϑ + m of
+    the interval's lower nodes, t = (u − u_j)/du, wt = (ϑ − ϑ_m)/dϑ)."""
     nu, nth = int(header[HDR_NU]), int(header[HDR_NTH])
     x = (u - header[HDR_U0]) / header[HDR_DU]
-    j = min(max(int(math.floor(x)), 0), nu - 2)
+    j = min(max(int(x), 0), nu - 2)     # int(x) is floor(x) where x ≥ 0, and clamped to 0 below
     y = (th - header[HDR_TH0]) / header[HDR_DTH]
-    m = min(max(int(math.floor(y)), 0), nth - 2)
+    m = min(max(int(y), 0), nth - 2)
     return (1 if x > nu - 1 else 0), j * nth + m, x - j, y - m
 
 
@@ -171,49 +174,97 @@ def contact_lookup(table, header, k, u, th):
     return candidate_at(table, header, k, status, at, t, wt)
 
 
-@kernel
-def candidate_at(table, header, k, status, at, t, wt):
-    """contact_lookup of candidate k at a table_position (the grid position is the same for
-    every candidate of a wheel)."""
-    du, nth = header[HDR_DU], int(header[HDR_NTH])
-    sq = int(header[HDR_NU]) * nth      # stride of a quantity
-    base = k * N_TABLE_Q * sq + at
-    h0a, h1a = table[base], table[base + nth]          # lift at (j, m), (j + 1, m)
-    h0b, h1b = table[base + 1], table[base + nth + 1]  # ... at m + 1
-    if h0a < NO_CONTACT or h1a < NO_CONTACT or h0b < NO_CONTACT or h1b < NO_CONTACT:
-        return 2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    g = base + sq
-    g0 = (1.0 - wt) * table[g] + wt * table[g + 1]
-    g1 = (1.0 - wt) * table[g + nth] + wt * table[g + nth + 1]
-    p0 = (1.0 - wt) * h0a + wt * h0b
-    p1 = (1.0 - wt) * h1a + wt * h1b
+@inline_kernel
+def _node(header, k, at):
+    """Offset in the table of candidate k's quantities at node `at` (j·n_ϑ + m), and the
+    strides to the node at m + 1 and at j + 1 (the table's layout: contact_tables.pack)."""
+    K = int(header[HDR_K])
+    sm = K * N_TABLE_Q
+    return (at * K + k) * N_TABLE_Q, sm, int(header[HDR_NTH]) * sm
+
+
+@inline_kernel
+def _hermite_lift(table, header, base, sm, sj, t, wt):
+    """The lift at (t, wt) of the candidate whose node (j, m) is at `base` (contact_lookup's
+    Hermite), with the nodes' lifts and slopes interpolated in ϑ: (lift, p0, p1, g0, g1)."""
+    du = header[HDR_DU]
+    g0 = (1.0 - wt) * table[base + 1] + wt * table[base + sm + 1]
+    g1 = (1.0 - wt) * table[base + sj + 1] + wt * table[base + sj + sm + 1]
+    p0 = (1.0 - wt) * table[base] + wt * table[base + sm]
+    p1 = (1.0 - wt) * table[base + sj] + wt * table[base + sj + sm]
     if t < 0.0:                          # below u0: straight on from node 0
-        lift, tg, d2 = p0 + g0 * t * du, g0, 0.0
+        lift = p0 + g0 * t * du
     elif t > 1.0:                        # above u_max: straight on from the last node
-        lift, tg, d2 = p1 + g1 * (t - 1.0) * du, g1, 0.0
+        lift = p1 + g1 * (t - 1.0) * du
     else:
         t2 = t * t
         t3 = t2 * t
-        dp = (p0 - p1) / du
         lift = ((2.0 * t3 - 3.0 * t2 + 1.0) * p0 + (t3 - 2.0 * t2 + t) * du * g0
                 + (3.0 * t2 - 2.0 * t3) * p1 + (t3 - t2) * du * g1)
+    return lift, p0, p1, g0, g1
+
+
+@inline_kernel
+def candidate_at(table, header, k, status, at, t, wt):
+    """contact_lookup of candidate k at a table_position (the grid position is the same for
+    every candidate of a wheel)."""
+    base, sm, sj = _node(header, k, at)
+    if table[_cells(header) + at * 2 * int(header[HDR_K]) + int(header[HDR_K]) + k] == CELL_NONE:
+        return 2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    du = header[HDR_DU]
+    lift, p0, p1, g0, g1 = _hermite_lift(table, header, base, sm, sj, t, wt)
+    if t < 0.0:
+        tg, d2 = g0, 0.0
+    elif t > 1.0:
+        tg, d2 = g1, 0.0
+    else:
+        t2 = t * t
+        dp = (p0 - p1) / du
         tg = (6.0 * t2 - 6.0 * t) * dp + (3.0 * t2 - 4.0 * t + 1.0) * g0 + (3.0 * t2 - 2.0 * t) * g1
         d2 = ((12.0 * t - 6.0) * dp + (6.0 * t - 4.0) * g0 + (6.0 * t - 2.0) * g1) / du
-    c = base + 2 * sq
-    ddr = ((1.0 - wt) * (table[c + nth] - table[c]) + wt * (table[c + nth + 1] - table[c + 1])) / du
-    return (status, lift, tg, d2, _bilinear(table, c, nth, t, wt), ddr, _bilinear(table, base + 3 * sq, nth, t, wt),
-            _bilinear(table, base + 5 * sq, nth, t, wt), _bilinear(table, base + 6 * sq, nth, t, wt))
+    c = base + 2
+    ddr = ((1.0 - wt) * (table[c + sj] - table[c]) + wt * (table[c + sj + sm] - table[c + sm])) / du
+    return (status, lift, tg, d2, _bilinear(table, c, sm, sj, t, wt), ddr, _bilinear(table, base + 3, sm, sj, t, wt),
+            _bilinear(table, base + 5, sm, sj, t, wt), _bilinear(table, base + 6, sm, sj, t, wt))
 
 
-@kernel
-def _bilinear(table, c, nth, t, wt):
+@inline_kernel
+def _bilinear(table, c, sm, sj, t, wt):
     """Linear in u (weight t) and ϑ (weight wt) between the nodes at table[c] (j, m),
-    c + nth (j + 1, m), c + 1 (j, m + 1) and c + nth + 1."""
-    return ((1.0 - wt) * ((1.0 - t) * table[c] + t * table[c + nth])
-            + wt * ((1.0 - t) * table[c + 1] + t * table[c + nth + 1]))
+    c + sj (j + 1, m), c + sm (j, m + 1) and c + sj + sm."""
+    return ((1.0 - wt) * ((1.0 - t) * table[c] + t * table[c + sj])
+            + wt * ((1.0 - t) * table[c + sm] + t * table[c + sj + sm]))
 
 
-@kernel
+# per interval (its lower nodes' index j·n_ϑ + m) and candidate, after the nodes' quantities
+# (contact_tables.pack): an upper bound of the candidate's interpolated lift over the interval
+# (0 ≤ t, wt ≤ 1), then its kind: no contact there (contact_lookup's status 2), never the
+# highest candidate there (its bound below another's lower bound), or possibly the highest
+CELL_NONE, CELL_LOW, CELL_TOP = 2.0, 0.0, 1.0
+
+
+@inline_kernel
+def _cells(header):
+    """Offset of the intervals' bounds and kinds in the table."""
+    return int(header[HDR_NU]) * int(header[HDR_NTH]) * int(header[HDR_K]) * N_TABLE_Q
+
+
+@inline_kernel
+def candidate_idle(table, header, k, pos, w0):
+    """Whether candidate k of a wheel at table_position `pos` adds nothing to the wheel's
+    forces, known without looking it up: no contact on the interval, or (inside the grids)
+    never the highest candidate there and its lift bound short of penetrating (w0 + h ≤ 0,
+    w0 as in table_candidate)."""
+    K = int(header[HDR_K])
+    c = _cells(header) + pos[1] * 2 * K + k
+    kind = table[c + K]
+    if kind == CELL_NONE:
+        return True
+    t, wt = pos[2], pos[3]
+    return kind == CELL_LOW and w0 + table[c] <= 0.0 and 0.0 <= t <= 1.0 and 0.0 <= wt <= 1.0
+
+
+@inline_kernel
 def _uniform(header, at, x):
     """Linear interpolation at x (clamped to the grid) of the two N_PATCH-value tables that
     follow header[at] = x0, header[at + 1] = dx."""
@@ -226,7 +277,7 @@ def _uniform(header, at, x):
             (1.0 - w) * header[lo + N_PATCH] + w * header[lo + N_PATCH + 1])
 
 
-@kernel
+@inline_kernel
 def creep_secant(P, ex, ey, radius, tan_g, curv_w, curv_r, cp, header):
     """Polach's creep force law (Polach, VSD 33 Suppl., 1999/2000, without spin) on the Hertz
     ellipse of the contact point, as a secant coefficient F (N): T = −F ε along the creepage.
@@ -242,7 +293,7 @@ def creep_secant(P, ex, ey, radius, tan_g, curv_w, curv_r, cp, header):
     alpha, beta = _uniform(header, HDR_HERTZ, math.log(B / A))
     scale = (P / (A + B)) ** (1.0 / 3.0)
     a, b = alpha * scale, beta * scale
-    c11, c22 = _uniform(header, HDR_KALKER, math.log(a / b))
+    c11, c22 = _uniform(header, HDR_KALKER, math.log(alpha / beta))   # a/b, not waiting for the cube root
     G = cp[CP_SHEAR]
     s = math.sqrt(ex * ex + ey * ey)
     if s == 0.0:
@@ -253,7 +304,7 @@ def creep_secant(P, ex, ey, radius, tan_g, curv_w, curv_r, cp, header):
     return 2.0 * P * mu / (math.pi * s) * (eps / (1.0 + eps * eps) + math.atan(eps))
 
 
-@kernel
+@inline_kernel
 def table_candidate(table, header, cp, k, pos, w0, dw0, du, dth, s):
     """Candidate k of a wheel on the tables at its table_position `pos`: (status of
     contact_lookup, its penalty force kz w + cz ẇ before clipping (N), lift, tan γ, ∂²h/∂u², Δr,
@@ -271,11 +322,30 @@ def table_candidate(table, header, cp, k, pos, w0, dw0, du, dth, s):
 @kernel
 def principal_candidate(table, header, pos):
     """The candidate with the highest lift at the table_position `pos` (the one that holds the
-    wheel on its rail bilaterally, wheel_contact_tables), or −1 where none is a contact."""
-    best, top = -1, NO_CONTACT
-    for k in range(int(header[HDR_K])):
-        st, lift, _, _, _, _, _, _, _ = candidate_at(table, header, k, pos[0], pos[1], pos[2], pos[3])
-        if st != 2 and lift > top:
+    wheel on its rail bilaterally, wheel_contact_tables), or −1 where none is a contact. Inside
+    the grids only the interval's possible highest candidates are looked at (their lifts only),
+    none when there is one."""
+    K = int(header[HDR_K])
+    kinds = _cells(header) + pos[1] * 2 * K + K
+    t, wt = pos[2], pos[3]
+    inside = 0.0 <= t <= 1.0 and 0.0 <= wt <= 1.0
+    best, top, n_top = -1, NO_CONTACT, 0
+    for k in range(K):
+        kind = table[kinds + k]
+        if kind == CELL_NONE or (inside and kind == CELL_LOW):
+            continue
+        n_top += 1
+        best = k
+    if n_top < 2 and inside:
+        return best
+    best = -1
+    for k in range(K):
+        kind = table[kinds + k]
+        if kind == CELL_NONE or (inside and kind == CELL_LOW):
+            continue
+        base, sm, sj = _node(header, k, pos[1])
+        lift = _hermite_lift(table, header, base, sm, sj, t, wt)[0]
+        if lift > top:
             best, top = k, lift
     return best
 
@@ -327,10 +397,10 @@ def wheel_contact_tables(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev
     N, F, Fdr, Ntg, Nd2, Narm = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     top, top_in, top_pen, top_tg, top_d2, top_arm = NO_CONTACT, True, 0.0, 0.0, 0.0, b2
     for k in range(int(header[HDR_K])):
+        if candidate_idle(table, header, k, pos, w0):
+            continue
         st, pen, lift, tg, d2, dr, _, arm, cw, cr = table_candidate(table, header, cp, k, pos, w0, dev - dzk, du,
                                                                     dth, s)
-        if st == 2:
-            continue
         pressing = w0 + lift > 0.0 and pen > 0.0
         if lift > top:
             top, top_in, top_pen, top_tg, top_d2, top_arm = lift, pressing, pen, tg, d2, arm
@@ -692,6 +762,8 @@ def normal_tangent_tables(q, v, ev, eh, dev, deh, widx, cp, table, header, w, s,
     pos = table_position(header, u, s * q[it])
     top = principal_candidate(table, header, pos)
     for k in range(int(header[HDR_K])):
+        if k != top and candidate_idle(table, header, k, pos, w0):
+            continue
         st, pen, lift, tg, d2, dr, ddr, arm, _, _ = table_candidate(table, header, cp, k, pos, w0, dev[j] - v[iz], du,
                                                                     v[it], s)
         if st == 2 or (k != top and (w0 + lift <= 0.0 or pen <= 0.0)):
