@@ -28,6 +28,7 @@ or `all`: every contact.profile with creep law 0, then every pair with 1).
 """
 from __future__ import annotations
 
+import functools
 import importlib
 import shutil
 import sys
@@ -45,13 +46,10 @@ from perfdoc import take_option  # noqa: E402
 COMM_STEP = bench_fmu.COMM_STEP
 
 
-def loops(package: str, rows: np.ndarray, profile=None, creep_law=None):
-    """(compiled, native, final): functions run(n) -> µs per step, each going on where it
-    stopped, and the states reached; `profile`, `creep_law`: contact.profile and
-    contact.creep_law of the model (default: the default parameters)."""
-    fw = importlib.import_module(package)
+@functools.cache
+def compiled_loop(package: str):
+    """The compiled loop of a tree's model package (one compilation per package)."""
     kn = importlib.import_module(package + ".kernels")
-    simulator = importlib.import_module(package + ".simulator")
 
     @njit
     def stepping(q, v, slip, filt, inputs, rows, t, h_comm, h, reuse, fb, ib, sp, wb, ab, acc_rows, out):
@@ -63,6 +61,17 @@ def loops(package: str, rows: np.ndarray, profile=None, creep_law=None):
             kn.advance_with_outputs(q, v, t, t + h_comm, h, reuse, inputs, slip, filt, mats, work, aux, out)
             t += h_comm
         return t
+    return stepping
+
+
+def loops(package: str, rows: np.ndarray, profile=None, creep_law=None):
+    """(compiled, native, final): functions run(n) -> µs per step, each going on where it
+    stopped, and the states reached; `profile`, `creep_law`: contact.profile and
+    contact.creep_law of the model (default: the default parameters)."""
+    fw = importlib.import_module(package)
+    kn = importlib.import_module(package + ".kernels")
+    simulator = importlib.import_module(package + ".simulator")
+    stepping = compiled_loop(package)
 
     def new_sim():
         given = {"contact.profile": profile, "contact.creep_law": creep_law}

@@ -84,6 +84,33 @@ def test_lookup_between_the_nodes_against_the_geometry(pair):
             assert tg == pytest.approx(c.tan_gamma, abs=0.01), (u, th)
 
 
+@pytest.mark.parametrize("pair", ["gost_new_r65", "gost_hollow4_r65"])
+def test_skipped_candidates_cannot_press_and_the_principal_is_the_highest(pair):
+    """The step skips a candidate without looking it up where the interval's lift bound
+    (contact_tables.pack) says it cannot press (w0 + h ≤ 0) nor be the highest, and takes the
+    principal candidate from the bounds where only one can be the highest: against every
+    candidate looked up, at random positions over the grids and penetration offsets w0 from
+    −2 to +2 mm of the highest lift, a skipped candidate never presses and is never the highest,
+    principal_candidate is the highest lift's, and the flange candidate is skipped somewhere."""
+    table, header = ct.step_arrays(Parameters({"contact.profile": pair}))
+    K = int(header[kn.HDR_K])
+    rng = np.random.default_rng(5)
+    skipped = 0
+    for u, th, dw in zip(rng.uniform(-0.0199, 0.0199, 400), rng.uniform(-0.0149, 0.0149, 400),
+                         rng.uniform(-0.002, 0.002, 400)):
+        pos = kn.table_position(header, u, th)
+        found = [kn.contact_lookup(table, header, k, u, th) for k in range(K)]
+        lifts = [f[1] if f[0] != 2 else -np.inf for f in found]
+        top = int(np.argmax(lifts))
+        assert kn.principal_candidate(table, header, pos) == top
+        w0 = dw - lifts[top]
+        for k in range(K):
+            if kn.candidate_idle(table, header, k, pos, w0):
+                skipped += found[k][0] != 2
+                assert k != top and (found[k][0] == 2 or w0 + found[k][1] <= 0.0), (u, th, dw, k)
+    assert skipped > 0
+
+
 def test_pair_sets_radius_and_spacing_and_bad_values_are_refused():
     """wheel.radius is the centred wheel's rolling radius (nominal 0.46 m at the taping line,
     plus the radius gain where the centred wheel touches) and the contact spacing the taping

@@ -84,8 +84,9 @@ BLOWUP_LIMIT = 1.0  # m or rad: no coordinate of this model may legitimately get
 # between call paths (and between a cold compile and one that links cached callees), and the
 # FMU's step must equal the Python API's bit for bit.
 kernel = njit(cache=True, _nrt=False)
-# the contact tables' small helpers, inlined into their callers: a call passes each array as its
-# seven fields and the results through memory, which cost more than a lookup's arithmetic
+# the contact tables' functions, inlined into their callers: a call passes each array as its
+# seven fields (a tuple of arrays as all of theirs) and the results through memory, which cost
+# more than a lookup's arithmetic
 inline_kernel = njit(cache=True, _nrt=False, inline='always')
 
 
@@ -319,7 +320,7 @@ def table_candidate(table, header, cp, k, pos, w0, dw0, du, dth, s):
     return st, pen, lift, tg, d2, dr, ddr, arm, cw, cr
 
 
-@kernel
+@inline_kernel
 def principal_candidate(table, header, pos):
     """The candidate with the highest lift at the table_position `pos` (the one that holds the
     wheel on its rail bilaterally, wheel_contact_tables), or −1 where none is a contact. Inside
@@ -372,7 +373,7 @@ def wheel_contact(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, d
     return N, ex, ey, carter_secant(P, ex, ey, cp), dr, drp, drpp
 
 
-@kernel
+@inline_kernel
 def wheel_contact_tables(yk, zk, th, psw, yp, dyk, dzk, dth, dps, dyp, kappa, ev, eh, dev, deh, s, cp, table,
                          header):
     """wheel_contact on a profile pair's tables; returns also the vertical force's arm about
@@ -965,7 +966,7 @@ def check_state(q, v, ev, eh, dev, deh, mats):
     return STATUS_OK, 0
 
 
-@kernel
+@inline_kernel
 def table_state(q, v, ev, dev, deh, mats, k, u):
     """check_state of wheel k on the tables (u its outward shift): STATUS_CLIMB beyond the
     table's u_max (the flange contact has moved past the tabulated flange), STATUS_LIFT when
