@@ -290,19 +290,26 @@ def creep_secant(P, ex, ey, radius, tan_g, curv_w, curv_r, cp, header):
     if P <= 0.0:
         return 0.0
     A = 0.5 / (radius * math.sqrt(1.0 + tan_g * tan_g))
-    B = max(0.5 * (curv_w + curv_r), A * math.exp(header[HDR_HERTZ]))
-    alpha, beta = _uniform(header, HDR_HERTZ, math.log(B / A))
-    scale = (P / (A + B)) ** (1.0 / 3.0)
-    a, b = alpha * scale, beta * scale
+    B = 0.5 * (curv_w + curv_r)
+    x0 = header[HDR_HERTZ]
+    ratio = B / A
+    x = math.log(ratio) if ratio > 0.0 else x0
+    if x <= x0:                 # B held at A e^x0: the exponential only where it holds
+        x = x0
+        B = A * math.exp(x0)
+    alpha, beta = _uniform(header, HDR_HERTZ, x)
     c11, c22 = _uniform(header, HDR_KALKER, math.log(alpha / beta))   # a/b, not waiting for the cube root
+    # a b = αβ (P/(A + B))^(2/3): the law needs the semi-axes' product only
+    ab = alpha * beta * (P / (A + B)) ** (2.0 / 3.0)
     G = cp[CP_SHEAR]
     s = math.sqrt(ex * ex + ey * ey)
     if s == 0.0:
-        return G * a * b * 0.5 * (c11 + c22)
-    C = 0.375 * G / a * math.sqrt((c11 * ex) ** 2 + (c22 * ey) ** 2) / s
-    mu = cp[CP_FFR]
-    eps = 2.0 / 3.0 * C * math.pi * a * a * b * s / (P * mu)
-    return 2.0 * P * mu / (math.pi * s) * (eps / (1.0 + eps * eps) + math.atan(eps))
+        return G * ab * 0.5 * (c11 + c22)
+    # Polach's ε = 2/3 C π a² b |ε|/(μP) with C = 3/8 G/a √((C11 ε_x)² + (C22 ε_y)²)/|ε|: |ε| cancels
+    cx, cy = c11 * ex, c22 * ey
+    limit = P * cp[CP_FFR]
+    eps = 0.25 * math.pi * G * ab * math.sqrt(cx * cx + cy * cy) / limit
+    return 2.0 * limit / (math.pi * s) * (eps / (1.0 + eps * eps) + math.atan(eps))
 
 
 @inline_kernel
