@@ -38,7 +38,7 @@ def _paper_table(p):
     table[:, 5:7] = 0.0
     header = np.zeros(kn.HEADER_SIZE)
     header[:7] = [t.u0, t.du, t.arrays.shape[2], 1, ct.ROLLS[0], ct.ROLLS[1] - ct.ROLLS[0], ct.ROLLS.size]
-    return table.ravel(), header
+    return ct.pack(table, t.du), header
 
 
 def test_lookup_reproduces_a_piecewise_cubic_exactly():
@@ -82,6 +82,33 @@ def test_lookup_between_the_nodes_against_the_geometry(pair):
         assert lift == pytest.approx(c.lift - h0 + geom.taping * th, abs=3e-6 if u < 0.006 else 1e-5), (u, th)
         if len(lifts) == 1 or lifts[-1] - lifts[-2] > 2e-5:
             assert tg == pytest.approx(c.tan_gamma, abs=0.01), (u, th)
+
+
+@pytest.mark.parametrize("pair", ["gost_new_r65", "gost_hollow4_r65"])
+def test_skipped_candidates_cannot_press_and_the_principal_is_the_highest(pair):
+    """The step skips a candidate without looking it up where the interval's lift bound
+    (contact_tables.pack) says it cannot press (w0 + h ≤ 0) nor be the highest, and takes the
+    principal candidate from the bounds where only one can be the highest: against every
+    candidate looked up, at random positions over the grids and penetration offsets w0 from
+    −2 to +2 mm of the highest lift, a skipped candidate never presses and is never the highest,
+    principal_candidate is the highest lift's, and the flange candidate is skipped somewhere."""
+    table, header = ct.step_arrays(Parameters({"contact.profile": pair}))
+    K = int(header[kn.HDR_K])
+    rng = np.random.default_rng(5)
+    skipped = 0
+    for u, th, dw in zip(rng.uniform(-0.0199, 0.0199, 400), rng.uniform(-0.0149, 0.0149, 400),
+                         rng.uniform(-0.002, 0.002, 400)):
+        pos = kn.table_position(header, u, th)
+        found = [kn.contact_lookup(table, header, k, u, th) for k in range(K)]
+        lifts = [f[1] if f[0] != 2 else -np.inf for f in found]
+        top = int(np.argmax(lifts))
+        assert kn.principal_candidate(table, header, pos) == top
+        w0 = dw - lifts[top]
+        for k in range(K):
+            if kn.candidate_idle(table, header, k, pos, w0):
+                skipped += found[k][0] != 2
+                assert k != top and (found[k][0] == 2 or w0 + found[k][1] <= 0.0), (u, th, dw, k)
+    assert skipped > 0
 
 
 def test_pair_sets_radius_and_spacing_and_bad_values_are_refused():
