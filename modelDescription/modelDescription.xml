@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="e0b03c52-fdd0-11f1-9265-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T06:28:19+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="746d2dd2-fdeb-11f1-bd6c-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T09:38:34+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
 	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="FlatWagon" canNotUseMemoryManagementFunctions="true"/>
 	<UnitDefinitions>
 		<Unit name="1">
@@ -647,7 +647,7 @@
 			<Real unit="N*m*s/rad" min="0" max="1000000" start="1000"/>
 		</ScalarVariable>
 		<ScalarVariable name="centre_plate.friction_law" valueReference="194" description="centre-plate turning resistance: 0 the constant S_ψ of eq. (53), 1 follows the loads (μ_cp·N_plate·⅔r_cp of the bowl under its instantaneous load plus μ_sb·N_sb·b_sb of a closed side bearer)" causality="parameter" variability="fixed" initial="exact">
-			<Real unit="1" min="0" max="1" start="0"/>
+			<Real unit="1" min="0" max="1" start="1"/>
 		</ScalarVariable>
 		<ScalarVariable name="centre_plate.friction_moment" valueReference="195" description="centre-plate and side-bearing friction moment per bogie, eq. (53) (constant law; the load-following law gives it at the loaded static plate load) (S_ψ)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N*m" min="0" max="100000" start="9000"/>
@@ -733,7 +733,7 @@
 		<ScalarVariable name="pedestal.damping" valueReference="222" description="longitudinal viscous damping of the axle box in its pedestal (as the lateral β_fy) (β_ped)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N*s/m" min="0" max="1000000" start="5000"/>
 		</ScalarVariable>
-		<ScalarVariable name="wheel.conicity" valueReference="223" description="tread conicity (new 1:20 profile) (μ₀)" causality="parameter" variability="fixed" initial="exact">
+		<ScalarVariable name="wheel.conicity" valueReference="223" description="tread conicity of the paper's profile (contact.profile = 0, new 1:20 tread); on a profile pair the contact does not use it (only the linear analysis' kinematic wavelength and the stability verdict's amplitude window) (μ₀)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="1" min="0.01" max="0.5" start="0.05"/>
 		</ScalarVariable>
 		<ScalarVariable name="wheel.flange_clearance" valueReference="224" description="flange clearance per side (δ)" causality="parameter" variability="fixed" initial="exact">
@@ -755,10 +755,10 @@
 			<Real unit="1" min="0.01" max="2" start="1"/>
 		</ScalarVariable>
 		<ScalarVariable name="contact.profile" valueReference="230" description="wheel/rail profile pair: 0 the paper's formula (eq. 24, wheel.conicity ...), else a shipped pair's contact tables (wheel.radius and wheel.half_contact_spacing then the pair's)" causality="parameter" variability="fixed" initial="exact">
-			<Real unit="1" min="0" max="4" start="0"/>
+			<Real unit="1" min="0" max="4" start="2"/>
 		</ScalarVariable>
 		<ScalarVariable name="contact.creep_law" valueReference="231" description="creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation (needs a profile pair)" causality="parameter" variability="fixed" initial="exact">
-			<Real unit="1" min="0" max="1" start="0"/>
+			<Real unit="1" min="0" max="1" start="1"/>
 		</ScalarVariable>
 		<ScalarVariable name="track.stiffness_z" valueReference="232" description="vertical track stiffness per rail under one wheel (k_z)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N/m" min="1000000" max="1000000000" start="70000000"/>

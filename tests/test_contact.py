@@ -5,12 +5,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from flatwagon import Parameters, WagonModel
+from flatwagon import PAPER_VARIANT, Parameters, WagonModel
 from flatwagon import kernels as kn
 from flatwagon.simulator import Simulator, derailment
 from flatwagon.topology import N
 
-P = Parameters()
+P = Parameters(PAPER_VARIANT)      # the paper's contact laws, eqs. (24)-(29)
 MODEL = WagonModel(P)
 
 

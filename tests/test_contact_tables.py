@@ -96,7 +96,7 @@ def test_pair_sets_radius_and_spacing_and_bad_values_are_refused():
         with pytest.raises(ParameterError, match=r"contact\.profile = .* is not one of 0 \(paper\), 1 \(s1002_uic60\)"):
             Parameters({"contact.profile": bad})
     with pytest.raises(ParameterError, match=r"contact\.creep_law = 1 \(polach\) needs .* contact\.profile"):
-        WagonModel(Parameters({"contact.creep_law": 1}))
+        WagonModel(Parameters({"contact.profile": "paper", "contact.creep_law": 1}))
 
 
 def _pressed_wheel(model, load, creep_x=0.0, creep_y=0.0, u=0.0):

@@ -3,7 +3,7 @@
 (docs/study.md, "Convergence"); these are short versions cheap enough for CI."""
 import pytest
 
-from flatwagon import Parameters, linear
+from flatwagon import PAPER_VARIANT, Parameters, linear
 from flatwagon.scenario import run
 from flatwagon_harness.run.scenario_file import parse_scenario
 from flatwagon_harness.studies import stability as st
@@ -45,13 +45,13 @@ def test_steady_curve_figures_of_the_study_converge_to_2_percent():
 def test_stability_verdicts_do_not_change_with_the_step():
     """At the study's step and a 4× finer one: (a) the most demanding case of the stability
     grid (A_x = 0.77 m, A_y = 0.2 m, 160 km/h) decays at both; (b) a case with a threshold known
-    independently, the empty wagon without dry friction (a linear system for a 1 mm kick), keeps
+    independently, the paper's empty wagon without dry friction (a linear system for a 1 mm kick), keeps
     its verdicts at ±5 % of its linear critical speed v_lin (Re λ = −0.11 and +0.13 1/s there by
     linear.stability, over five times DECAY_RATE): decays below, grows above, at both steps."""
     loaded = Parameters({**PARAMETERS, "cargo.shift_x": 0.77, "cargo.shift_y": 0.2})
     assert [st.kick_run(loaded.updated({"solver.step": h}), 160 / 3.6, duration=10.0).verdict
             for h in (STUDY_STEP, FINE_STEP)] == ["decays", "decays"]
-    free = linear.frictionless(linear.empty(Parameters()))
+    free = linear.frictionless(linear.empty(Parameters(PAPER_VARIANT)))   # v_lin = 36.6 m/s
     v_lin = linear.critical_speed(free, 30.0, 45.0, friction="sliding", n_scan=3, tol=0.1).speed
     for factor, verdict in ((0.95, "decays"), (1.05, "limit cycle")):
         for h in (STUDY_STEP, FINE_STEP):

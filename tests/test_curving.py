@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from flatwagon import Parameters, TrackInput, WagonModel
+from flatwagon import PAPER_VARIANT, Parameters, TrackInput, WagonModel
 from flatwagon.simulator import Simulator
 from flatwagon.topology import N, Y, bogie_yaw, frame_y, wheelset_y
 
@@ -48,7 +48,7 @@ def test_wheelsets_run_out_to_the_rigid_bogie_rolling_line():
     track at ∓κℓ₁ and the lateral creep forces ∓2Fκℓ₁ make a yaw moment −4Fκℓ₁² that the
     longitudinal creep moments −2Fb₂(2b₂κ + μ₀(y₁+y₂)/r) must cancel:
     mean y = −(r b₂ κ/μ₀)(1 + ℓ₁²/b₂²)."""
-    p = Parameters({"speed": 5.0})
+    p = Parameters({**PAPER_VARIANT, "speed": 5.0})      # the paper's coned treads and square bogie
     radius = 3000.0
     m = WagonModel(p)
     q = m.equilibrium(curve(radius))
@@ -104,8 +104,9 @@ def test_load_transfer_follows_the_exact_moment_balance(shift, radius, cant):
     gravity through rotations alone it missed 4.5 kN m (5.7 kN of load transfer) in the
     first two cases and 16 kN m in the third. The side frames have no roll
     coordinate (paper): a roll moment on them goes to that constraint, so the spring plane is
-    put at axle height (h_w = h_b − r), where none arises."""
-    p = Parameters({"speed": 25.0, "cargo.shift_x": shift[0], "cargo.shift_y": shift[1],
+    put at axle height (h_w = h_b − r), where none arises. On the paper's profile (Q at ±b₂;
+    on a pair's tables the arm follows the contact point)."""
+    p = Parameters({**PAPER_VARIANT, "speed": 25.0, "cargo.shift_x": shift[0], "cargo.shift_y": shift[1],
                     "body.height_above_springs": 1.05 - 0.475})
     m = WagonModel(p)
     track = curve(radius, cant)

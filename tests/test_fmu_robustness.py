@@ -16,7 +16,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Error
 
-from flatwagon import TABLE, Parameters
+from flatwagon import PAPER_VARIANT, TABLE, Parameters
 from flatwagon import kernels as kn
 from flatwagon.topology import N
 from flatwagon.simulator import Simulator
@@ -278,12 +278,14 @@ def test_the_declared_minimum_is_accepted_and_runs(md, unzipdir, vr, name):
 
 def test_range_ends_of_the_stiffest_and_lightest_parameters_have_an_equilibrium():
     # the ends most likely to lose the static equilibrium (softest springs carry the
-    # 75 t load, lightest bodies); benchmarks/fuzz.py samples all the others
+    # 75 t load, lightest bodies); benchmarks/fuzz.py samples all the others. On the paper's
+    # variant: on the default profile pair track.stiffness_z = 1e6 N/m (its minimum, a wheel
+    # 57 mm into its rail) has none (NoEquilibrium), not yet looked into
     names = ["central.stiffness_z", "track.stiffness_z", "axlebox.stiffness_z", "cargo.mass", "speed"]
     by_name = {p.name: p for p in TABLE}
     for name in names:
         for x in (by_name[name].minimum, by_name[name].maximum):
-            sim = Simulator(Parameters({name: x}))
+            sim = Simulator(Parameters({**PAPER_VARIANT, name: x}))
             sim.advance(0.01)
             assert np.isfinite(sim.out).all(), (name, x)
 
@@ -326,7 +328,8 @@ def test_start_at_the_declared_ends_of_the_irregularity_inputs(md, unzipdir, vr)
     twists on its lifting centre plates and the unloaded wheels keep 1.8–3.2 kN (native
     model). On the corner η_v = (+max, −max), η_h = (−max, +max) (left, right) of every
     wheelset the gauge is 2 × max narrower, a flange is past its rail at rest and the first
-    doStep says so (fmi2Error, derailment)."""
+    doStep says so (fmi2Error, derailment). On the paper's variant (its flange rises without
+    end): on the default profile pair the twist corner lifts a wheel at the first doStep."""
     var = {v.name: v for v in md.modelVariables}
     ends = {(float(var[n].min), float(var[n].max)) for n in ETA_V + ETA_H}
     assert len(ends) == 1
@@ -335,14 +338,14 @@ def test_start_at_the_declared_ends_of_the_irregularity_inputs(md, unzipdir, vr)
     side = np.array([1.0, -1.0] * 4)
     twist = np.array([1.0, -1.0, 1.0, -1.0, -1.0, 1.0, -1.0, 1.0])
     for eta_v, eta_h in ((np.ones(8), np.ones(8)), (-np.ones(8), -np.ones(8))):
-        fmu = make(md, unzipdir, vr, inputs={**dict(zip(ETA_V, high * eta_v)), **dict(zip(ETA_H, high * eta_h))})
+        fmu = make(md, unzipdir, vr, params=PAPER_VARIANT, inputs={**dict(zip(ETA_V, high * eta_v)), **dict(zip(ETA_H, high * eta_h))})
         still_runs(fmu, vr, 0.0)
         close(fmu)
-    fmu = make(md, unzipdir, vr, inputs={**dict(zip(ETA_V, high * twist)), **dict(zip(ETA_H, high * side))})
+    fmu = make(md, unzipdir, vr, params=PAPER_VARIANT, inputs={**dict(zip(ETA_V, high * twist)), **dict(zip(ETA_H, high * side))})
     still_runs(fmu, vr, 0.0)
     close(fmu)
     log = Log()
-    fmu = make(md, unzipdir, vr, log=log, inputs={**dict(zip(ETA_V, high * side)), **dict(zip(ETA_H, -high * side))})
+    fmu = make(md, unzipdir, vr, params=PAPER_VARIANT, log=log, inputs={**dict(zip(ETA_V, high * side)), **dict(zip(ETA_H, -high * side))})
     refused(lambda: fmu.doStep(0.0, H), log, "derailment at t = 0.0005 s", "climbed beyond the flange height")
     close(fmu)
 

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from flatwagon import linear as L
-from flatwagon.parameters import Parameters
+from flatwagon.parameters import PAPER_VARIANT, Parameters
 from flatwagon.topology import COORDINATE_NAMES, N
 
-P = Parameters()
+P = Parameters(PAPER_VARIANT)      # the paper's profile: conicity μ₀, Klingel's wavelength
 
 
 @pytest.fixture(scope="module")

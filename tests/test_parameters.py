@@ -57,3 +57,16 @@ def test_toml_error_names_key(tmp_path):
     path.write_text("[cargo]\nmass = -3.0\n")
     with pytest.raises(ParameterError, match="cargo.mass = -3.0"):
         Parameters.from_toml(path)
+
+
+def test_profile_parameters_put_the_paper_formula_on_carters_law():
+    """A profile pair keeps the creep law of the defaults (Polach); the paper's formula has no
+    contact-point curvatures for it, so choosing it chooses Carter's law, and the model runs."""
+    from flatwagon import WagonModel
+    from flatwagon.parameters import profile_parameters
+    assert profile_parameters("gost_hollow4_r65") == {"contact.profile": "gost_hollow4_r65"}
+    paper = Parameters(profile_parameters("paper"))
+    assert paper["contact.profile"] == 0.0 and paper["contact.creep_law"] == 0.0
+    WagonModel(paper)
+    with pytest.raises(ParameterError, match=r"contact\.profile = 'gost' is not one of 0 \(paper\)"):
+        profile_parameters("gost")

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from flatwagon import Parameters, linear
+from flatwagon import PAPER_VARIANT, Parameters, linear
 from flatwagon.parameters import BY_NAME
 from flatwagon.simulator import Simulator
 from flatwagon_harness.studies import stability as st
@@ -19,7 +19,7 @@ def test_time_domain_critical_speed_brackets_the_linear_one():
     verdict needs (DECAY_RATE): it counts as unstable a motion decaying more slowly, which moves
     the bracket down by at most DECAY_RATE/(dRe λ/dv), dRe λ/dv from the eigenvalues at the
     ends."""
-    p = linear.frictionless(linear.empty(Parameters()))
+    p = linear.frictionless(linear.empty(Parameters(PAPER_VARIANT)))
     v_lin = linear.critical_speed(p, 30.0, 45.0, friction="sliding", n_scan=3, tol=0.1).speed
     lo_v, hi_v = 0.85 * v_lin, 1.1 * v_lin
     cs = st.critical_speed(p, v_min=lo_v, v_max=hi_v, step=hi_v - lo_v, tol=0.1 * v_lin, kick=1e-3,
@@ -35,7 +35,7 @@ def test_time_domain_critical_speed_brackets_the_linear_one():
     assert lo <= v_lin <= hi + st.DECAY_RATE / slope
 
 
-FRICTIONLESS_EMPTY = linear.frictionless(linear.empty(Parameters()))
+FRICTIONLESS_EMPTY = linear.frictionless(linear.empty(Parameters(PAPER_VARIANT)))
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +51,7 @@ def test_a_kick_inside_the_flange_clearance_keeps_every_wheel_on_its_rail(conici
     A bare displacement of the wheelsets lifted a wheel at t = 0.0005 s at conicities 0.2–0.3
     (issue 19): their roll μ₀y/b₂ on the coned wheels compressed one axle box and stretched the
     other; settling the vertical coordinates carries the side frames with them."""
-    p = linear.empty(Parameters({"wheel.conicity": conicity}))
+    p = linear.empty(Parameters({**PAPER_VARIANT, "wheel.conicity": conicity}))
     delta = p["wheel.flange_clearance"]
     for kick in (-0.99 * delta, 0.5 * delta, 0.99 * delta):
         sim = Simulator(p)

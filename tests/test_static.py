@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from flatwagon import Parameters, TrackInput, WagonModel
+from flatwagon import PAPER_VARIANT, Parameters, TrackInput, WagonModel
 from flatwagon.simulator import Simulator
 from flatwagon.topology import N, Y
 
@@ -34,13 +34,15 @@ def test_bogie_split_follows_the_moment_balance(shifted_model):
     assert Q[:2].sum() - Q[2:].sum() == pytest.approx(expected, rel=5e-3)
 
 
-def test_side_split_follows_the_lever_rule_and_the_exact_roll_balance(shifted_model):
+def test_side_split_follows_the_lever_rule_and_the_exact_roll_balance(shifted_params):
     """Σ Q_left − Σ Q_right = m_g g A_y / b₂ up to the body's static roll (5.5 mrad at
     A_y = 0.1 m, on the springs and the seated centre plates: it moves the high centres of
     mass toward the shift, ≈ 11 % more); exactly, the roll moment of the wheel loads about the
-    track centre line balances the weights at the displaced centres of mass."""
-    p, lay = shifted_model.params, shifted_model.layout
-    q, Q, _ = loads(shifted_model)
+    track centre line balances the weights at the displaced centres of mass. On the paper's
+    profile, whose wheel loads act at ±b₂ (on a pair's tables the arm follows the contact point)."""
+    model = WagonModel(shifted_params.updated(PAPER_VARIANT))
+    p, lay = model.params, model.layout
+    q, Q, _ = loads(model)
     b2, g = p["wheel.half_contact_spacing"], p["gravity"]
     lever = p["cargo.mass"] * g * p["cargo.shift_y"] / b2
     diff = Q[:, 0].sum() - Q[:, 1].sum()
@@ -60,8 +62,8 @@ def test_static_spring_deflection_matches_load_over_stiffness():
     """The body sinks by the sprung weight over the four spring sets, plus the axle boxes and
     the track in series, plus the radius lost when the conical treads spread the rails: the
     lateral part μ₀N of each wheel load pushes its rail out by μ₀N/k_y, so the wheel rolls
-    on a radius smaller by μ₀²N/k_y."""
-    p = Parameters()
+    on a radius smaller by μ₀²N/k_y (the paper's conical profile)."""
+    p = Parameters(PAPER_VARIANT)
     model = WagonModel(p)
     q, Q, _ = loads(model)
     g = p["gravity"]
@@ -188,9 +190,11 @@ def test_equilibrium_over_the_whole_irregularity_range():
     the rail at rest (a gauge narrowed by 100 mm: past the flange; a wheel load below zero,
     which no corner reaches with the default data: opposite ±50 mm cross-levels under the
     two bogies leave 1.8 kN), the run says so at its first step; on the tame points it stays
-    at rest."""
+    at rest. On the paper's profile, whose flange rises without end: on a pair's tables a
+    wheel more than 20 mm off its rail's centre climbs, which most of these points put it
+    (the uniform offsets stand on the default pair too: the last lines)."""
     from flatwagon.simulator import DivergenceError
-    p = Parameters()
+    p = Parameters(PAPER_VARIANT)
     limit = TrackInput.FIELDS[2][4]
     assert limit == TrackInput.FIELDS[3][4] == 0.05
     for ev, eh, tame in _irregularity_cases(limit):
@@ -206,4 +210,9 @@ def test_equilibrium_over_the_whole_irregularity_range():
             assert ("climbed" in str(exc) or ("lifted" in str(exc) and Q.min() <= 0.0)), (ev, eh, Q, str(exc))
             continue
         assert np.max(np.abs(sim.v)) < 1e-6, (ev, eh)
+        assert np.max(np.abs(sim.q[1:] - q0[1:])) < 1e-7, (ev, eh)
+    for ev, eh, _ in _irregularity_cases(limit)[:2]:
+        sim = Simulator(Parameters(), TrackInput(eta_v=ev, eta_h=eh, eta_v_rate=np.zeros(8), eta_h_rate=np.zeros(8)))
+        q0 = sim.q.copy()
+        sim.advance(0.2)
         assert np.max(np.abs(sim.q[1:] - q0[1:])) < 1e-7, (ev, eh)

@@ -80,7 +80,8 @@ def test_longitudinal_inertia_includes_wheelset_spin():
     """½ M_xx ẋ² is the translational energy of everything on the rails plus the spin energy
     of the four wheelsets rolling without slip, 4·½ I_yk (ẋ/r)² (departure 4)."""
     mass = MODEL.total_mass()
-    assert MODEL.M[tp.X, tp.X] == pytest.approx(mass + 4 * P["wheelset.inertia_y"] / P["wheel.radius"] ** 2)
+    r = MODEL.params["wheel.radius"]       # on a profile pair, the pair's rolling radius
+    assert MODEL.M[tp.X, tp.X] == pytest.approx(mass + 4 * P["wheelset.inertia_y"] / r ** 2)
 
 
 def test_rail_vertical_inertia_enters_the_wheelset_mass_matrix():

@@ -154,8 +154,7 @@ TABLE: tuple[Parameter, ...] = (
     _p("central.damping_z", "β_cz", "N*s/m", 10e3, "E", 0, 1e6, "viscous damping per spring set, vertical"),
     _p("central.damping_y", "β_cy", "N*s/m", 10e3, "E", 0, 1e6, "viscous damping per spring set, lateral"),
     _p("central.damping_yaw", "β_cψ", "N*m*s/rad", 1e3, "E", 0, 1e6, "viscous yaw damping per side"),
-    # 0 stays the default until the study, check-loading and the stability grid are rerun on law 1
-    _p("centre_plate.friction_law", "", "1", 0, "N", 0, 1,
+    _p("centre_plate.friction_law", "", "1", 1, "N", 0, 1,
        "centre-plate turning resistance: 0 the constant S_ψ of eq. (53), 1 follows the loads "
        "(μ_cp·N_plate·⅔r_cp of the bowl under its instantaneous load plus μ_sb·N_sb·b_sb of a closed side bearer)"),
     _p("centre_plate.friction_moment", "S_ψ", "N*m", 9e3, "D", 0, 1e5,
@@ -217,7 +216,12 @@ TABLE: tuple[Parameter, ...] = (
     _p("pedestal.damping", "β_ped", "N*s/m", 5e3, "E", 0, 1e6,
        "longitudinal viscous damping of the axle box in its pedestal (as the lateral β_fy)"),
     # wheel and contact
-    _p("wheel.conicity", "μ₀", "1", 0.05, "S", 1e-2, 5e-1, "tread conicity (new 1:20 profile)"),
+    # on a profile pair the contact reads the pair's tables, not μ₀; the pair's equivalent
+    # conicity is a derived figure (`flatwagon profiles`: 0.0532 for gost_new_r65, 1-8 mm)
+    _p("wheel.conicity", "μ₀", "1", 0.05, "S", 1e-2, 5e-1,
+       "tread conicity of the paper's profile (contact.profile = 0, new 1:20 tread); on a profile pair the "
+       "contact does not use it (only the linear analysis' kinematic wavelength and the stability "
+       "verdict's amplitude window)"),
     _p("wheel.flange_clearance", "δ", "m", 0.007, "D", 0, 0.02, "flange clearance per side"),
     _p("wheel.flange_coefficient", "α₁", "1/m2", 6e4, "paper", 0, 1e7,
        "cubic flange-stiffening coefficient of eq. (24)"),
@@ -228,10 +232,10 @@ TABLE: tuple[Parameter, ...] = (
     _p("contact.friction", "f_fr", "1", 0.25, "E", 1e-2, 1, "wheel-rail friction coefficient"),
     _p("contact.creep_scale", "", "1", 1.0, "N", 1e-2, 2,
        "multiplier on the creep coefficient of eq. (29) (1 = the paper's formula)"),
-    _p("contact.profile", "", "1", 0, "N", 0, len(PROFILES) - 1,
+    _p("contact.profile", "", "1", 2, "N", 0, len(PROFILES) - 1,
        "wheel/rail profile pair: 0 the paper's formula (eq. 24, wheel.conicity ...), else a shipped pair's "
        "contact tables (wheel.radius and wheel.half_contact_spacing then the pair's)", PROFILES),
-    _p("contact.creep_law", "", "1", 0, "N", 0, 1,
+    _p("contact.creep_law", "", "1", 1, "N", 0, 1,
        "creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation "
        "(needs a profile pair)", ("carter", "polach")),
     # track, eqs. (31)-(32)
@@ -258,6 +262,21 @@ TABLE: tuple[Parameter, ...] = (
 )
 
 BY_NAME = {p.name: p for p in TABLE}
+
+# The paper's variant: its constant centre-plate moment S_ψ (eq. 53), its square bogie (eq. 9),
+# its profile formula (eq. 24) with Carter's creep (eq. 29); the rest as the defaults. It ran as
+# the defaults until the physics of issues 19 and 20 became them (the bowl's moment under its
+# instantaneous load, the 1520 mm network's new wheel on R65 at 1:20, Hertz + Kalker + Polach).
+PAPER_VARIANT = {"centre_plate.friction_law": 0.0, "bogie.model": 0.0, "contact.profile": 0.0,
+                 "contact.creep_law": 0.0}
+
+
+def profile_parameters(profile) -> dict:
+    """The parameters that put the wagon on the contact.profile `profile` (a name or number,
+    kept as given; checked): the profile, and with the paper's formula (no contact-point
+    curvatures for the contact patch) Carter's creep law, the only one it has."""
+    paper = BY_NAME["contact.profile"].check(profile) == 0.0
+    return {"contact.profile": profile, **({"contact.creep_law": 0.0} if paper else {})}
 
 
 class Parameters:

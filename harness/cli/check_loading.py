@@ -14,6 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from flatwagon import Parameters
+from flatwagon.parameters import profile_parameters
 
 from ..run.limits import read_limits
 from ..studies.check_loading import DESIGN_SPEED_KMH, STABILITY_FACTOR, check_loading, default_folder, format_result
@@ -53,7 +54,7 @@ def main(args) -> int:
     plan = {"cargo.mass": args.mass, "cargo.shift_x": args.shift_x, "cargo.shift_y": args.shift_y,
             "cargo.height": args.height}
     if args.profile is not None:
-        plan["contact.profile"] = args.profile
+        plan.update(profile_parameters(args.profile))
     Parameters(plan)                    # a bad value: the parameter's name and range, before any run
     limits = read_limits(args.limits) if args.limits else None
     out = Path(args.out) if args.out else Path("out") / default_folder(plan, args.speed_max, args.quick)

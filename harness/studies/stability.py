@@ -34,6 +34,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from flatwagon import Parameters, TrackInput, linear
+from flatwagon.parameters import profile_parameters
 from flatwagon.simulator import DivergenceError, Simulator
 from flatwagon.topology import frame_y, wheelset_y
 from flatwagon.track import Irregularities, Track, TrackLayout
@@ -426,7 +427,7 @@ def cases(shift_x=(0.0, 0.77), shift_y=(0.0, 0.1, 0.2), base: Parameters | None 
     base = base or Parameters()
     out = []
     for profile in profiles or (None,):
-        b = base if profile is None else base.updated({"contact.profile": profile})
+        b = base if profile is None else base.updated(profile_parameters(profile))
         on = "" if profile is None else f" on {profile}"
         out.append(Case("empty" + on, linear.empty(b)))
         for ax in shift_x:

@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from flatwagon import Parameters
+from flatwagon.parameters import profile_parameters
 
 from ..run.limits import LIMITS
 from .assessment import add_criterion, hunting_criterion
@@ -72,7 +73,7 @@ def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, 
 
 def study_parameters(profile: str | None = None) -> dict:
     """The study's parameters, on the contact.profile `profile` if given."""
-    return dict(PARAMETERS) if profile is None else {**PARAMETERS, "contact.profile": profile}
+    return dict(PARAMETERS) if profile is None else {**PARAMETERS, **profile_parameters(profile)}
 
 
 def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float, distance: float = MAP_DISTANCE,
@@ -304,7 +305,7 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     if profile is not None:
-        Parameters({"contact.profile": profile})     # a bad name: the allowed ones, before any run
+        profile_parameters(profile)                  # a bad name: the allowed ones, before any run
     sweep = study_sweep(quick, profile=profile)
     loadings = [(ax, ay) for ax in sweep.axes["cargo.shift_x"] for ay in sweep.axes["cargo.shift_y"]]
     speeds, duration, distance = ((QUICK_MAP_SPEEDS, QUICK_MAP_DURATION, QUICK_MAP_DISTANCE) if quick
