@@ -6,7 +6,7 @@ finer, and prints per run and criterion the utilisation at both steps and their 
 limiting criterion of each run at both steps, and the verdicts. A verdict that changes, or a
 utilisation near 1 that moves across it, is a defect of the step, not of the plan.
 
-    python benchmarks/check_loading_convergence.py --shift-y 0.1 [--factor 4] [--quick]
+    python benchmarks/check_loading_convergence.py --shift-y 0.1 [--factor 4] [--quick] [--profile NAME]
 """
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ import argparse
 import math
 import time
 
+from flatwagon.parameters import profile_parameters
 from flatwagon_harness.studies import check_loading as cl
 from flatwagon_harness.studies.sweep import run_sweep
 
@@ -52,8 +53,11 @@ def main(argv=None):
     ap.add_argument("--speed-max", type=float, default=90.0, help="km/h")
     ap.add_argument("--factor", type=int, default=4, help="refinement of the step")
     ap.add_argument("--quick", action="store_true", help="the 3-run programme")
+    ap.add_argument("--profile", default=None, help="contact.profile (default: the model's), as check-loading's")
     a = ap.parse_args(argv)
     plan = {"cargo.mass": a.mass, "cargo.shift_x": a.shift_x, "cargo.shift_y": a.shift_y, "cargo.height": a.height}
+    if a.profile is not None:
+        plan.update(profile_parameters(a.profile))
     fine_step = DEFAULT_STEP / a.factor
     coarse, t_c = run(plan, a.speed_max, a.quick, DEFAULT_STEP)
     fine, t_f = run(plan, a.speed_max, a.quick, fine_step)

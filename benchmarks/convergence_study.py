@@ -24,6 +24,11 @@ Long runs (issue 7, item 9; tables in docs/study.md, "Convergence"):
   runs that bracket the critical speed, repeated at the step 1.25e-4 s (20 s) and over 40 s
   (step 5e-4 s): does any verdict change?
 
+* `stability_methods STABILITY_JSON [--params FILE]`: for every case and method of a
+  `flatwagon stability --method ...` run (`--params`: the parameters it ran with), the runs at
+  the two ends of the method's bracket (no critical speed: its top speed; the ramp: the whole
+  ramp-down from the top speed) repeated at half the step: the same verdicts?
+
 * `points V,AX,AY ...`: single points of the study's grid (speed km/h, A_x, A_y in m), each
   at both steps: verdict, limiting criterion and utilisation, largest change of any
   utilisation (for a point whose verdict is close, such as the study's one inadmissible point).
@@ -37,6 +42,7 @@ Long runs (issue 7, item 9; tables in docs/study.md, "Convergence"):
   motion amplify a small difference?
 
 Run: python benchmarks/convergence_study.py [short] [study] [stability STABILITY_JSON]
+     [stability_methods STABILITY_JSON [--params FILE]]
      [points V,AX,AY ...] [extremes] [--fmu dist/FlatWagon.fmu] [--workers 2]
      (no section named: short only)
 """
@@ -249,6 +255,65 @@ def stability(path, workers):
     print(f"\nverdicts changed: {changed} of {len(jobs)}\n")
 
 
+def _method_check(case, method, speeds, options, base, profiles):
+    """The runs of `method` at `speeds` (m/s) for the `flatwagon stability` case named `case`
+    (base parameters `base`, the profiles of that run) at half its step: kick and irregular
+    stretch one run per speed, the ramp the whole ramp-down from `speeds[-1]` (its fold)."""
+    from flatwagon_harness.studies import stability as st
+    params = {c.name: c.params for c in st.cases(base=base, profiles=profiles)}[case]
+    params = params.updated({"solver.step": params["solver.step"] / 2})
+    if method == "ramp":
+        opts = {k: options[k] for k in ("v_min", "step", "tol", "kick", "duration")}
+        return [str(st.ramp_down(params, speeds[-1], **opts))]
+    if method == "kick":
+        return [st.kick_run(params, v, options["kick"], options["duration"]).verdict for v in speeds]
+    return [st.irregular_run(params, v, options["distance"], options["duration"]).verdict for v in speeds]
+
+
+def stability_methods(path, workers, params_file=None):
+    """The `stability_methods` section for a `flatwagon stability --method ...` output `path`
+    (stability.json; `--params FILE` the parameters it ran with): per case and method, the runs
+    at the two ends of its bracket (none found: its top speed; the ramp: its whole ramp-down)
+    repeated at half the step: the same verdicts?"""
+    import concurrent.futures
+    import json
+    import multiprocessing
+    from flatwagon import Parameters
+    data = json.loads(open(path).read())
+    opts = data["options"]
+    base = Parameters.from_toml(params_file) if params_file else Parameters()
+    profiles = sorted({c["case"].split(" on ")[1] for c in data["cases"] if " on " in c["case"]})
+    jobs = []
+    for c in data["cases"]:
+        for method, m in c["methods"].items():
+            mine = sorted((r for r in c["runs"] if r["method"] == method), key=lambda r: r["speed"])
+            if method == "ramp":
+                speeds = [opts["v_max"]]
+                before = [m["text"]]
+            else:
+                lo, hi = m["bracket"]
+                speeds = [v for v in (lo, hi) if v is not None and m["critical_speed"] is not None] or [mine[-1]["speed"]]
+                at = {round(r["speed"], 9): r["verdict"] for r in mine}
+                before = [at[round(v, 9)] for v in speeds]
+            jobs.append((c["case"], method, speeds, before))
+    ctx = multiprocessing.get_context("spawn")
+    t0 = time.perf_counter()
+    with concurrent.futures.ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+        res = list(pool.map(_method_check, [j[0] for j in jobs], [j[1] for j in jobs], [j[2] for j in jobs],
+                            [opts] * len(jobs), [base] * len(jobs), [tuple(profiles)] * len(jobs)))
+    wall = time.perf_counter() - t0
+    print(f"## Stability verdicts of {path} at half the step ({len(jobs)} checks, {wall:.0f} s wall time, "
+          f"{workers} workers)\n")
+    print("| case | method | speeds (km/h) | at the step | at half the step |")
+    print("|---|---|---|---|---|")
+    changed = 0
+    for (case, method, speeds, before), after in zip(jobs, res):
+        changed += before != after
+        print(f"| {case} | {method} | {', '.join(f'{v * 3.6:.1f}' for v in speeds)} | {'; '.join(before)} | "
+              f"{'; '.join(after)} |")
+    print(f"\nchecks changed: {changed} of {len(jobs)}\n")
+
+
 def points(specs, fmu, workers):
     """The `points` section: single points of the study's grid (speed km/h, A_x m, A_y m; its
     curve and track) at both steps: the verdict, the limiting criterion with its utilisation,
@@ -346,6 +411,8 @@ def main(argv):
         study(fmu, workers)
     if "stability" in argv:
         stability(argv[argv.index("stability") + 1], workers)
+    if "stability_methods" in argv:
+        stability_methods(argv[argv.index("stability_methods") + 1], workers, take_option(argv, "--params", None, str))
     if "points" in argv:
         specs = []
         for arg in argv[argv.index("points") + 1:]:

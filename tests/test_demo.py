@@ -91,3 +91,23 @@ def test_study_on_a_profile_pair_runs_every_sweep_point_and_map_point_on_it(monk
     assert seen == [4.0]
     with pytest.raises(ValueError, match="contact.profile = 'new' is not one of"):
         study.run_study("unused", profile="new")
+
+
+def test_study_on_the_papers_variant_sets_it_in_the_sweep_and_the_map(monkeypatch):
+    """`flatwagon demo --paper`: PAPER_VARIANT in every scenario of the curve sweep and in the
+    stability map's model; --profile paper alone sets Carter's creep with the formula."""
+    from flatwagon import PAPER_VARIANT
+    from flatwagon_harness.studies import study
+    base = study.study_sweep(quick=True, paper=True).base["parameters"]
+    assert {k: base[k] for k in PAPER_VARIANT} == PAPER_VARIANT
+    assert study.study_parameters("paper")["contact.creep_law"] == 0.0
+    seen = []
+
+    def grid(params, speeds, duration, distance):
+        seen.append({k: params[k] for k in PAPER_VARIANT})
+        from flatwagon_harness.studies.stability import CriticalSpeed
+        cs = CriticalSpeed(None, (None, 25.0), [])
+        return None, cs, {"kick": cs}
+    monkeypatch.setattr(study, "lowest_on_grid", grid)
+    study.map_point(0.0, 0.1, [50.0], 1.0, paper=True)
+    assert seen == [PAPER_VARIANT]

@@ -26,6 +26,9 @@ def add_parser(sub):
     p.add_argument("--csv", action="store_true", help="write the sweep table as results.csv too")
     p.add_argument("--profile", default=None, metavar="NAME",
                    help="wheel/rail profile pair (contact.profile: paper or a shipped pair; default: the model's)")
+    p.add_argument("--paper", action="store_true",
+                   help="on the paper's variant (flatwagon.PAPER_VARIANT: constant centre-plate moment, square bogie, "
+                        "the profile formula with Carter's creep) instead of the defaults")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=main)
 
@@ -34,7 +37,7 @@ def main(args) -> int:
     fmu = check_fmu(args.fmu)
     rows, found, wall = run_study(args.out, fmu=fmu, quick=args.quick, workers=args.workers,
                                   scheduler=args.scheduler, progress=not args.no_progress, with_csv=args.csv,
-                                  profile=args.profile)
+                                  profile=args.profile, paper=args.paper)
     failed = sum(r["status"] != "ok" for r in rows)
     print(f"headline study{' (quick)' if args.quick else ''}: {len(rows)} runs, {failed} failed; wall time "
           f"{wall['sweep']:.1f} s curve sweep + {wall['stability_map']:.1f} s stability map = {wall['total']:.1f} s; "

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from flatwagon import Parameters
+from flatwagon import PAPER_VARIANT, Parameters
 from flatwagon.parameters import profile_parameters
 
 from ..run.limits import LIMITS
@@ -50,16 +50,16 @@ QUICK_MAP_SPEEDS, QUICK_MAP_DURATION, QUICK_MAP_DISTANCE = [50.0, 90.0], 5.0, 10
 
 
 def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, axes: dict | None = None,
-                profile: str | None = None):
+                profile: str | None = None, paper: bool = False):
     """The study's sweep (quick: the 4-run CI grid on a 60 m curve); `curve` (m) and `axes`
     override the curve length and the grid (the convergence study runs longer curves);
-    `profile` a contact.profile name (default: the model's)."""
+    `profile` a contact.profile name (default: the model's); `paper`: on the paper's variant."""
     tangent, transition, length = (10.0, 30.0, 60.0) if quick else (30.0, 60.0, 250.0)
     curve = length if curve is None else curve
     base = {"name": "headline study",
             "run": {"start": 0.0, "distance": tangent + transition + curve - 6.0,
                     "communication_step": 0.001, "output_interval": 0.01},
-            "parameters": study_parameters(profile),
+            "parameters": study_parameters(profile, paper),
             "track": {"segments": [{"type": "tangent", "length": tangent},
                                    {"type": "transition", "length": transition, "radius": RADIUS, "cant": CANT},
                                    {"type": "curve", "length": curve, "radius": RADIUS, "cant": CANT}],
@@ -71,19 +71,20 @@ def study_sweep(quick: bool = False, seed: int = 1, curve: float | None = None, 
 
 # -- tangent-track stability map ------------------------------------------------------------------
 
-def study_parameters(profile: str | None = None) -> dict:
-    """The study's parameters, on the contact.profile `profile` if given."""
-    return dict(PARAMETERS) if profile is None else {**PARAMETERS, **profile_parameters(profile)}
+def study_parameters(profile: str | None = None, paper: bool = False) -> dict:
+    """The study's parameters, on the paper's variant (flatwagon.PAPER_VARIANT) if `paper`, on
+    the contact.profile `profile` if given."""
+    return {**PARAMETERS, **(PAPER_VARIANT if paper else {}), **(profile_parameters(profile) if profile else {})}
 
 
 def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float, distance: float = MAP_DISTANCE,
-              profile: str | None = None) -> dict:
+              profile: str | None = None, paper: bool = False) -> dict:
     """The study's loaded wagon with the CoM at (shift_x, shift_y) (m) on tangent track at the
     grid speeds (km/h), by each method of the stability study (kick, ramp-down, `distance` (m)
     of irregular stretch; critical_speed_on_grid) and the lowest of them, on the contact.profile
-    `profile` (default the model's): the critical speed's bracket (m/s), each method's result
-    and every run."""
-    params = Parameters({**study_parameters(profile), "cargo.shift_x": shift_x, "cargo.shift_y": shift_y})
+    `profile` (default the model's; `paper`: the paper's variant): the critical speed's bracket
+    (m/s), each method's result and every run."""
+    params = Parameters({**study_parameters(profile, paper), "cargo.shift_x": shift_x, "cargo.shift_y": shift_y})
     name, cs, by_method = lowest_on_grid(params, [v * KMH for v in speeds_kmh], duration=duration,
                                          distance=distance)
     return {"cargo.shift_x": shift_x, "cargo.shift_y": shift_y, "critical_speed": cs.speed,
@@ -94,10 +95,10 @@ def map_point(shift_x: float, shift_y: float, speeds_kmh, duration: float, dista
 
 
 def stability_map(client, loadings, speeds_kmh, duration, distance=MAP_DISTANCE, progress=True,
-                  profile=None) -> list[dict]:
+                  profile=None, paper=False) -> list[dict]:
     """map_point for every (A_x, A_y) of `loadings` on the dask client, in loading order."""
     from dask.distributed import as_completed
-    futures = {client.submit(map_point, ax, ay, list(speeds_kmh), duration, distance, profile, pure=False): i
+    futures = {client.submit(map_point, ax, ay, list(speeds_kmh), duration, distance, profile, paper, pure=False): i
                for i, (ax, ay) in enumerate(loadings)}
     bar = None
     if progress:
@@ -296,9 +297,9 @@ def comparison_markdown(found: list[dict]) -> str:
 
 
 def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, scheduler=None, progress=True, with_csv=False,
-              profile=None):
+              profile=None, paper=False):
     """The curve sweep and the stability map on one dask cluster (on the contact.profile
-    `profile`, default the model's), then the hunting criterion, the findings, the figures,
+    `profile`, default the model's; on the paper's variant if `paper`), then the hunting criterion, the findings, the figures,
     comparison.md and study.json in `out`. Returns (rows, findings, wall times in s:
     {"sweep", "stability_map", "total"})."""
     from . import figures
@@ -306,7 +307,7 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     out.mkdir(parents=True, exist_ok=True)
     if profile is not None:
         profile_parameters(profile)                  # a bad name: the allowed ones, before any run
-    sweep = study_sweep(quick, profile=profile)
+    sweep = study_sweep(quick, profile=profile, paper=paper)
     loadings = [(ax, ay) for ax in sweep.axes["cargo.shift_x"] for ay in sweep.axes["cargo.shift_y"]]
     speeds, duration, distance = ((QUICK_MAP_SPEEDS, QUICK_MAP_DURATION, QUICK_MAP_DISTANCE) if quick
                                   else (MAP_SPEEDS, MAP_DURATION, MAP_DISTANCE))
@@ -315,7 +316,8 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     try:
         rows = run_sweep(sweep, fmu, out=out, client=client, progress=progress)
         t1 = time.perf_counter()
-        smap = stability_map(client, loadings, speeds, duration, distance, progress=progress, profile=profile)
+        smap = stability_map(client, loadings, speeds, duration, distance, progress=progress, profile=profile,
+                             paper=paper)
     finally:
         client.close()
         if cluster is not None:
@@ -333,7 +335,7 @@ def run_study(out, fmu="dist/FlatWagon.fmu", quick=False, workers=None, schedule
     (out / "comparison.md").write_text(comparison_markdown(found), encoding="utf-8")
     with open(out / "study.json", "w", encoding="utf-8") as f:
         json.dump({"runs": len(rows), "failed": sum(r["status"] != "ok" for r in rows), "wall_time_s": wall,
-                   "quick": quick, "profile": profile or "default", "radius_m": RADIUS, "cant_m": CANT,
+                   "quick": quick, "profile": profile or "default", "paper_variant": paper, "radius_m": RADIUS, "cant_m": CANT,
                    "axes": sweep.axes,
                    "criteria": "every criterion of docs/assessment.md, and stability.hunting from the stability map",
                    "stability_map": {"speeds_kmh": speeds, "duration_s": duration, "distance_m": distance,
