@@ -695,9 +695,11 @@ class FlatWagon(Fmi2Slave, metaclass=_support.DefinedOnce):
         if sim is None:
             try:
                 params = self._pkg.Parameters(dict(zip(self._param_names, values[OUT_HI:])))
+                # as a model runs them (a profile pair's wheel radius and contact spacing): the
+                # fingerprint is the model's
+                own = self._pkg.contact_tables.pair_parameters(params).as_dict()
             except self._pkg.ParameterError as exc:
                 return f"its parameter values are refused: {exc}", None
-            own = params.as_dict()
         else:
             own = sim.model.params.as_dict()
         differ = [k for k in sorted(set(own) | set(theirs)) if own.get(k) != theirs.get(k)]
