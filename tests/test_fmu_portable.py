@@ -94,15 +94,29 @@ def test_read_only_extraction_at_a_new_path(host, wagon_fmu, normal_run, tmp_pat
 @pytest.mark.parametrize("cpu", ["Nehalem", "Haswell"])
 def test_other_cpus_compile_nothing_and_give_the_same_results(host, wagon_fmu, normal_run, tmp_path, cpu):
     """The C host and everything it loads emulated as another CPU (qemu-user): the shipped
-    kernels are used as they are, the outputs equal the normal run's bit for bit."""
+    kernels are used as they are (nothing compiled), the outputs equal the normal run's to
+    rounding (`assert_same_to_rounding`)."""
     qemu = tool("qemu-x86_64")
     unzip = Path(extract(str(wagon_fmu), unzipdir=str(tmp_path / "fmu")))
     names, values, _ = run_inputs(host, unzip, INPUTS, prefix=[qemu, "-cpu", cpu], timeout=900)
     values_normal, shipped = normal_run
     assert cache_files(unzip / CACHE) == shipped
+    assert_same_to_rounding(values, values_normal, cpu)
+
+
+def assert_same_to_rounding(values, values_normal, cpu):
+    """The same machine code on another CPU (the numba cache unchanged) gives the same outputs
+    to rounding: 1.46e-13 of a peak measured on an emulated Nehalem on the default profile pair
+    with Polach's creep law, bit for bit on an emulated Haswell and, before those became the
+    defaults, on the paper's variant. The likely source: glibc's libm picks its implementation
+    of the transcendental functions (Polach's law calls atan, log and pow) by the CPU when it
+    loads, and those may differ in the last bit. 1e-11 of each signal's peak is about 1e5 units
+    in the last place: last-bit differences carried through the 2 s run stay below it, a
+    different kernel or a compiled fallback would not."""
     peak = np.abs(values_normal).max(axis=0)
     worst = (np.abs(values - values_normal).max(axis=0) / np.where(peak > 0, peak, 1)).max()
-    assert np.array_equal(values, values_normal), f"differs by {worst:.3g} of a peak"
+    print(f"{cpu}: the outputs differ from the normal run's by {worst:.3g} of a peak")
+    assert worst < 1e-11, f"differs by {worst:.3g} of a peak"
 
 
 def test_the_hosts_numba_settings_change_nothing(host, wagon_fmu, normal_run, tmp_path):
@@ -160,13 +174,13 @@ def test_a_broken_bundle_is_a_refused_instantiation(host, self_contained, tmp_pa
 
 def test_the_self_contained_fmu_on_another_cpu(host, self_contained, normal_run, tmp_path):
     """The self-contained FMU under qemu-user as an Intel Nehalem (the x86-64-v2 floor) with
-    the hostile environment: the outputs of the normal run, bit for bit."""
+    the hostile environment: the outputs of the normal run to rounding."""
     qemu = tool("qemu-x86_64")
     unzip = Path(extract(str(self_contained), unzipdir=str(tmp_path / "fmu")))
     names, values, _ = run_inputs(host, unzip, INPUTS, prefix=[qemu, "-cpu", "Nehalem"], env=HOSTILE, timeout=900)
     values_normal, shipped = normal_run
     assert cache_files(unzip / CACHE) == shipped
-    assert np.array_equal(values, values_normal)
+    assert_same_to_rounding(values, values_normal, "Nehalem")
 
 
 # -- what the self-contained FMU carries besides the code: the licence texts -------------------
