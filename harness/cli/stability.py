@@ -16,9 +16,7 @@ import time
 from pathlib import Path
 
 from flatwagon import Parameters
-from flatwagon.parameters import TABLE
-
-TABLE_NAMES = {p.name for p in TABLE}
+from flatwagon.parameters import BY_NAME
 
 from ..studies.figures import plot_stability
 from ..studies.stability import (DECAY_RATE, KMH, METHODS, SENSITIVITY, cases, sensitivity, sensitivity_table,
@@ -111,7 +109,7 @@ def _methods(text: str) -> tuple:
 def _sensitivity(args, base, options, methods) -> int:
     t0 = time.time()
     names = tuple(n.strip() for n in args.parameters.split(",") if n.strip())
-    unknown = [n for n in names if n not in TABLE_NAMES]
+    unknown = [n for n in names if n not in BY_NAME]
     if unknown or not names:
         raise ValueError(f"--parameters = {args.parameters!r}: {', '.join(unknown) or 'empty'} not a parameter "
                          f"(the estimated ones that move the critical speed: {', '.join(SENSITIVITY)})")
