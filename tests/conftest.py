@@ -47,9 +47,10 @@ def _current(path, kind, needs_cache):
 def built(tmp_path_factory):
     """{"wagon": FlatWagon.fmu, "track": TrackLayout.fmu, "flextrack": FlexTrack.fmu, "lumpedtrack":
     LumpedTrack.fmu}, lean: dist/
-    when built lean from the current sources, else built once into a session temp folder (which
-    FLATWAGON_TEST_REBUILD=1 forces)."""
-    import os
+    when built lean from the current sources, else built once per test run (which
+    FLATWAGON_TEST_REBUILD=1 forces) into a folder the run's pytest-xdist workers share: the
+    first worker to need them builds them, under a lock, the others wait and use them."""
+    import fcntl
     from pathlib import Path
 
     try:
@@ -57,7 +58,8 @@ def built(tmp_path_factory):
     except ModuleNotFoundError as exc:
         pytest.skip(f"no FMU build module ({exc.name})")
     dist = Path(__file__).resolve().parent.parent / "dist"
-    out = None
+    base = tmp_path_factory.getbasetemp()
+    shared = (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / "fmu"
     fmus = {}
     for key, kind, make, needs_cache in (("wagon", build.FLATWAGON, build.build_fmu, True),
                                          ("track", build.TRACKLAYOUT, build.build_track_fmu, False),
@@ -66,9 +68,13 @@ def built(tmp_path_factory):
         path = dist / f"{kind.identifier}.fmu"
         if os.environ.get("FLATWAGON_TEST_REBUILD") != "1" and _current(path, kind, needs_cache):
             fmus[key] = path
-        else:
-            out = out or tmp_path_factory.mktemp("fmu")
-            fmus[key] = make(out / f"{kind.identifier}.fmu")
+            continue
+        shared.mkdir(exist_ok=True)
+        with open(shared / "build.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            fmus[key] = shared / f"{kind.identifier}.fmu"
+            if not fmus[key].exists():         # written whole or not at all (build writes .part, then renames)
+                make(fmus[key])
     return fmus
 
 

@@ -13,6 +13,8 @@ import math
 import numpy as np
 import pytest
 import scipy.linalg
+import scipy.sparse
+import scipy.sparse.linalg
 
 from flatwagon.flextrack import (LATERAL_LEFT, LATERAL_RIGHT, VERTICAL_LEFT, FlexTrack, ParameterError,
                                  smeared_foundation)
@@ -108,8 +110,10 @@ def pinned_pinned_frequency(elements_per_bay, beam):
     f_pp = math.pi / (2 * L * L) * math.sqrt(p["rail.youngs_modulus"] * inertia / p["rail.mass_per_length"])
     block = np.arange(track.dof_w[1, 0]) if beam == VERTICAL_LEFT else np.arange(track.dof_w[2, 0], track.n)
     keep = np.setdiff1d(block, [track.dof_w[beam, 0], track.dof_w[beam, -1]])
-    K, M = dense(track.K)[np.ix_(keep, keep)], dense(track.M)[np.ix_(keep, keep)]
-    omega2, modes = scipy.linalg.eigh(K, M)
+    K, M = (scipy.sparse.csc_matrix(dense(m)[np.ix_(keep, keep)]) for m in (track.K, track.M))
+    # the few modes nearest f_pp (shift-invert Lanczos): a full eigendecomposition of the
+    # block costs tens of seconds at 8 elements per bay and finds the same mode
+    omega2, modes = scipy.sparse.linalg.eigsh(K, k=6, M=M, sigma=(2 * math.pi * f_pp) ** 2)
     x = track.element_length * np.arange(track.n_elements + 1)
     shape = np.zeros(track.n)
     shape[track.dof_w[beam]] = np.sin(math.pi * x / L)

@@ -399,6 +399,12 @@ def model_description(fmu: str | Path) -> str:
         return z.read("modelDescription.xml").decode("utf-8")
 
 
+def read_entries(fmu) -> dict[str, bytes]:
+    """An FMU's (or any zip's: a path or a file object) files, name -> bytes, folders left out."""
+    with zipfile.ZipFile(fmu) as z:
+        return {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
+
+
 def write_zip(entries: dict[str, bytes], out):
     """An FMU's entries (name -> bytes) as a reproducible zip into the file object `out`:
     sorted names, fixed timestamps, binaries executable."""
@@ -472,8 +478,7 @@ def _build_pythonfmu(kind: FmuKind, dest, *, warm_cache: bool = True, status_bri
         slave, files = _stage(stage, h, kind)
         raw = tmp / f"{kind.identifier}.fmu"
         _run(PYTHONFMU_STEP, slave, raw, *files, cwd=tmp)
-        with zipfile.ZipFile(raw) as z:
-            entries = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
+        entries = read_entries(raw)
         for name, data in kind.extra_resources().items():
             entries[f"resources/{name}"] = data
         if kind.postprocess is not None:
@@ -534,31 +539,23 @@ def _add_runtime(entries: dict[str, bytes], runtime: tuple[str, ...]):
 def make_self_contained(fmu: Path, dest: Path, runtime: tuple[str, ...]) -> Path:
     """`fmu` (built with the status bridge) with this Python and the `runtime` distributions
     inside, written to `dest` (may be `fmu`)."""
-    with zipfile.ZipFile(fmu) as z:
-        entries = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
+    entries = read_entries(fmu)
     _add_runtime(entries, runtime)
     _write_zip(entries, Path(dest))
     return Path(dest)
 
 
-def shared_runtime(fmus: dict[str, bytes]) -> dict[str, bytes]:
-    """An SSP's FMU archives (component name -> bytes, in the SSD's order) with one Python for
-    all of them (fmu/bundle.py share_runtime); unchanged when fewer than two carry one."""
+def shared_runtime(fmus: dict[str, dict[str, bytes]]) -> dict[str, bytes]:
+    """An SSP's FMUs (component name -> the FMU's entries, read_entries, in the SSD's order) as
+    FMU archives with one Python for all of them (fmu/bundle.py share_runtime); each archive is
+    written once, after the sharing."""
     import io
 
     from .bundle import share_runtime
-    entries = {}
-    for name, data in fmus.items():
-        with zipfile.ZipFile(io.BytesIO(data)) as z:
-            entries[name] = {n: z.read(n) for n in z.namelist() if not n.endswith("/")}
-    shared = share_runtime(entries)
     out = {}
-    for name, data in fmus.items():
-        if shared[name] is entries[name]:
-            out[name] = data
-            continue
+    for name, entries in share_runtime(fmus).items():
         buf = io.BytesIO()
-        write_zip(shared[name], buf)
+        write_zip(entries, buf)
         out[name] = buf.getvalue()
     return out
 

@@ -100,7 +100,9 @@ def _distribution_files(name: str) -> list[Path]:
     from importlib.metadata import distribution
     dist = distribution(name)
     base = Path(dist.locate_file(""))
-    tops = {Path(str(f)).parts[0] for f in dist.files or []}
+    # console scripts are recorded as ../../../bin/name: not the distribution's to carry, and
+    # walking ".." would list the whole interpreter's library once per distribution
+    tops = {Path(str(f)).parts[0] for f in dist.files or []} - {".."}
     files = []
     for top in sorted(tops):
         p = base / top
@@ -108,7 +110,7 @@ def _distribution_files(name: str) -> list[Path]:
             files += list(_tree(p, PACKAGE_SKIP))
         elif p.is_file() and not p.name.endswith(".pyc"):
             files.append(p)
-    return [f for f in files if ".." not in f.parts]
+    return files
 
 
 def with_requirements(names: tuple[str, ...]) -> list[str]:

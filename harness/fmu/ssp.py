@@ -37,7 +37,7 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from .build import DEFAULT_SCENARIO, TRACK_PACKED_SCENARIO, shared_runtime
+from .build import DEFAULT_SCENARIO, TRACK_PACKED_SCENARIO, read_entries, shared_runtime
 
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -72,24 +72,15 @@ def _ssv(name, values: dict) -> str:
             f'name={quoteattr(name)}>\n  <ssv:Parameters>\n' + "\n".join(rows) + "\n  </ssv:Parameters>\n</ssv:ParameterSet>\n")
 
 
-def _packed_track_fmu(track_fmu, text: str, csv: Path | None) -> bytes:
-    """TrackLayout.fmu with `scenario` packed as its default track.scenario
-    (resources/scenarios/scenario.toml) and the measured-track CSV it names, if any, beside it:
-    the SSP binds no String, every tool runs the scenario's track."""
-    import io
-    replace = {f"resources/{TRACK_PACKED_SCENARIO}": text.encode("utf-8")}
+def _packed_track(track_fmu, text: str, csv: Path | None) -> dict[str, bytes]:
+    """TrackLayout.fmu's entries (read_entries) with `scenario` packed as its default
+    track.scenario (resources/scenarios/scenario.toml) and the measured-track CSV it names, if
+    any, beside it: the SSP binds no String, every tool runs the scenario's track."""
+    entries = read_entries(track_fmu)
+    entries[f"resources/{TRACK_PACKED_SCENARIO}"] = text.encode("utf-8")
     if csv is not None:
-        replace[f"resources/scenarios/{csv.name}"] = csv.read_bytes()
-    out = io.BytesIO()
-    with zipfile.ZipFile(track_fmu) as src, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
-        for item in src.infolist():
-            if item.filename not in replace:
-                dst.writestr(item, src.read(item))
-        for name, data in sorted(replace.items()):
-            info = zipfile.ZipInfo(name, src.getinfo(f"resources/{TRACK_PACKED_SCENARIO}").date_time)
-            info.compress_type = zipfile.ZIP_DEFLATED
-            dst.writestr(info, data)
-    return out.getvalue()
+        entries[f"resources/scenarios/{csv.name}"] = csv.read_bytes()
+    return entries
 
 
 def _check_start(sc):
@@ -177,7 +168,7 @@ def build_ssp(dest="dist/WagonOnTrack.ssp", scenario=DEFAULT_SCENARIO, wagon_fmu
     ssd = _ssd("WagonOnTrack", "FlatWagon on the track of scenario " + sc.name,
                [(TRACK, track_vars), (WAGON, wagon_vars)], connections, sc.communication_step, sc.duration,
                sc.output_interval)
-    return _write_ssp(dest, ssd, {TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes()},
+    return _write_ssp(dest, ssd, {TRACK: _packed_track(track_fmu, text, csv), WAGON: read_entries(wagon_fmu)},
                       {WAGON: wagon_values, TRACK: track_values}, sc.name)
 
 
@@ -203,9 +194,10 @@ def _write_ssp(dest, ssd: str, fmus: dict, values: dict, what: str) -> Path:
     dest.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(dest, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
-        # in the SSD's order; self-contained FMUs share one Python (fmu/bundle.py share_runtime)
+        # in the SSD's order; self-contained FMUs share one Python (fmu/bundle.py share_runtime);
+        # stored, not deflated again: an FMU is a deflated zip already
         for name, data in shared_runtime(fmus).items():
-            z.writestr(f"resources/{name}.fmu", data)
+            z.writestr(f"resources/{name}.fmu", data, compress_type=zipfile.ZIP_STORED)
         for name, vals in values.items():
             z.writestr(f"resources/{name}.ssv", _ssv(f"{name} parameters of {what}", vals))
     return dest
@@ -287,8 +279,8 @@ def _track_model_ssp(dest, scenario, wagon_fmu, track_fmu, model_fmu, name, ssp_
     ssd = _ssd(ssp_name, f"FlatWagon on {name} along the track of scenario {sc.name}",
                [(TRACK, track_vars), (WAGON, wagon_vars), (name, model_vars)], connections, step, duration,
                max(step, sc.output_interval))
-    return _write_ssp(dest, ssd, {TRACK: _packed_track_fmu(track_fmu, text, csv), WAGON: Path(wagon_fmu).read_bytes(),
-                                  name: Path(model_fmu).read_bytes()},
+    return _write_ssp(dest, ssd, {TRACK: _packed_track(track_fmu, text, csv), WAGON: read_entries(wagon_fmu),
+                                  name: read_entries(model_fmu)},
                       {WAGON: wagon_values, TRACK: track_values, name: values}, sc.name)
 
 
