@@ -154,10 +154,15 @@ def test_explicit_exchange_converges_at_first_order_to_the_implicit_contact_spri
     print(f"explicit contact: relative errors {[f'{e:.3g}' for e in errors]}, orders {orders.round(2)}")
     assert 0.01 < errors[0] < 0.5
     assert np.all((0.8 < orders) & (orders < 1.3))
-# the comparisons of the external track with the internal one are made on the paper's variant,
-# whose conical tread gives the external rail's Hertz stiffness its curvatures (model.py); on the
-# default profile pair the same comparisons differ by more (Q 3.8 %, Y 75 % of their spans at
-# H -> 0; FlexTrack's Q against the matched stiffness 0.79 of its difference): not yet looked into
+# the comparisons of the external track with the internal one are made on the paper's variant
+# (one contact candidate: the same contact but for Hertz's spring in series). On the default
+# profile pair they differ by more (Q 3.8 %, Y 75 % of their spans at H -> 0; FlexTrack's Q
+# against the matched stiffness 0.79 of its difference) because the internal model's table contact is not the external one's:
+# every candidate presses with its own penetration of the track spring k_z, so a flange
+# candidate 1.44 mm below the tread's rail deflection carries 31.6 kN (wheel [1].right, steady
+# R = 600 m, BUILTIN_SHIFT), where on one rail displaced by the track model it is clear until
+# within Hertz's approach (0.1 mm); static wheelset.y[1] then differs by 1.0 mm, Y[2] by 2.0 kN. The
+# fix is a common rail deflection per wheel in the internal model's table contact (not made)
 PAPER_SHIFT = {**BUILTIN_SHIFT, **PAPER_VARIANT}
 
 
