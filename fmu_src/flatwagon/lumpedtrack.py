@@ -71,11 +71,23 @@ def held_force_propagator(mass, damping, stiffness, h):
     return E
 
 
+def _floats(a, n, name):
+    """`a` (an array or a sequence of n numbers) as a list of n finite numbers."""
+    a = np.ravel(a).tolist() if isinstance(a, np.ndarray) else [float(x) for x in a]
+    if len(a) != n:
+        raise ValueError(f"LumpedTrack needs {n} wheel forces {name}; got {len(a)}")
+    if not all(map(math.isfinite, a)):
+        raise ValueError(f"wheel force {name} = {a} is not finite")
+    return a
+
+
 class LumpedTrack:
     """The internal track's rail masses and springs per wheel; FlexTrack's step API.
 
     Displacements from the unloaded track: z up, y left (m); inputs per wheel Q (N, the wheel's
-    vertical force on the rail, positive downward) and Y (N, its lateral force, positive left)."""
+    vertical force on the rail, positive downward) and Y (N, its lateral force, positive left).
+    The state is kept in lists and stepped in scalar arithmetic: on eight wheels numpy's
+    per-call overhead cost twice as much (docs/ssp.md)."""
 
     def __init__(self, values: dict | None = None):
         self.params = p = lumpedtrack_parameters(values)
@@ -85,10 +97,10 @@ class LumpedTrack:
         self.vertical = (p["track.inertia_z"], chi * p["track.stiffness_z"], p["track.stiffness_z"] + self.contact)
         self.lateral = (p["track.rail_mass"] + p["track.inertia_y"], chi * p["track.stiffness_y"],
                         p["track.stiffness_y"])
-        self.z, self.dz, self.y, self.dy = (np.zeros(N_WHEELS) for _ in range(4))
+        self._z, self._dz, self._y, self._dy = ([0.0] * N_WHEELS for _ in range(4))
         # the rail's displacement at the last communication point but one: what the wagon held
         # over its last step, when it computed the force it hands over now (no direct feedthrough)
-        self._z_held = np.zeros(N_WHEELS)
+        self._z_held = [0.0] * N_WHEELS
         self.reference, self.reference_y = (np.array([p[f"reference.{q}[{w}].{side}"] for w in range(1, 5)
                                                       for side in ("left", "right")]) for q in "QY")
         self._z_offset = np.zeros(N_WHEELS)   # what motion's z and y are measured from (start_coupled)
@@ -97,22 +109,25 @@ class LumpedTrack:
         self.t = 0.0
         self._propagators: dict = {}
 
+    # the state as arrays (m, m/s): z, dz up, y, dy left, from the unloaded track
+    z = property(lambda self: np.array(self._z))
+    dz = property(lambda self: np.array(self._dz))
+    y = property(lambda self: np.array(self._y))
+    dy = property(lambda self: np.array(self._dy))
+
     def _forces(self, positions, Q, Y):
-        positions, Q, Y = (np.asarray(a, float) for a in (positions, Q, Y))
-        if positions.shape != (N_WHEELSETS,) or Q.shape != (N_WHEELS,) or Y.shape != (N_WHEELS,):
-            raise ValueError(f"LumpedTrack needs 4 wheelset positions and 8 wheel forces Q and Y; got shapes "
-                             f"{positions.shape}, {Q.shape}, {Y.shape}")
-        for name, f in (("Q", Q), ("Y", Y)):
-            if not np.all(np.isfinite(f)):
-                raise ValueError(f"wheel force {name} = {f.tolist()} is not finite")
-        return -Q, Y     # on the vertical mass (up) and on the lateral one (left)
+        if len(positions) != N_WHEELSETS:
+            raise ValueError(f"LumpedTrack needs 4 wheelset positions; got {len(positions)}")
+        return _floats(Q, N_WHEELS, "Q"), _floats(Y, N_WHEELS, "Y")
 
     def set_static(self, positions, Q, Y):
         """Static equilibrium under the wheel forces, at rest."""
-        Fz, Fy = self._forces(positions, Q, Y)
-        self.z, self.y = Fz / (self.vertical[2] - self.contact), Fy / self.lateral[2]
-        self.dz, self.dy = np.zeros(N_WHEELS), np.zeros(N_WHEELS)
-        self._z_held = self.z.copy()
+        Q, Y = self._forces(positions, Q, Y)
+        kz, ky = self.vertical[2] - self.contact, self.lateral[2]
+        self._z = [-q / kz for q in Q]
+        self._y = [f / ky for f in Y]
+        self._dz, self._dy = [0.0] * N_WHEELS, [0.0] * N_WHEELS
+        self._z_held = list(self._z)
 
     def start_coupled(self, positions, Q, Y):
         """The start of a coupled run, as FlexTrack's: with reference loads the track is put under
@@ -130,29 +145,34 @@ class LumpedTrack:
         interval = t_end - self.t
         if not (math.isfinite(interval) and interval >= 0):
             raise ValueError(f"advance: t_end = {t_end!r} s must be finite and not before t = {self.t!r} s")
-        Fz, Fy = self._forces(positions, Q, Y)
+        Q, Y = self._forces(positions, Q, Y)
         if self._pending_start:
-            if not np.any(np.asarray(Q, float)):     # no wheel loads yet (fmpy's first step): wait at the reference
+            if not any(Q):     # no wheel loads yet (fmpy's first step): wait at the reference
                 self.t = t_end
                 return
             self._pending_start = False
             self.set_static(positions, self.reference, self.reference_y)
-            self._z_offset, self._y_offset = self.z.copy(), self.y.copy()
-        Fz = Fz + self.contact * self._z_held     # −Q − k_c (z − z_held): k_c is in the vertical stiffness
-        self._z_held = self.z.copy()
+            self._z_offset, self._y_offset = np.array(self._z), np.array(self._y)
+        z_held, self._z_held = self._z_held, list(self._z)
         if interval > 0:
             key = round(interval, 15)
             if key not in self._propagators:
-                self._propagators[key] = tuple(held_force_propagator(*dof, interval)
+                self._propagators[key] = tuple(held_force_propagator(*dof, interval)[:2].ravel().tolist()
                                                for dof in (self.vertical, self.lateral))
-            Ez, Ey = self._propagators[key]
-            self.z, self.dz = (Ez[0, 0] * self.z + Ez[0, 1] * self.dz + Ez[0, 2] * Fz,
-                               Ez[1, 0] * self.z + Ez[1, 1] * self.dz + Ez[1, 2] * Fz)
-            self.y, self.dy = (Ey[0, 0] * self.y + Ey[0, 1] * self.dy + Ey[0, 2] * Fy,
-                               Ey[1, 0] * self.y + Ey[1, 1] * self.dy + Ey[1, 2] * Fy)
+            (a, b, c, d, e, f), (g, h, i, j, k, m) = self._propagators[key]
+            kc = self.contact
+            Fz = [kc * zh - q for q, zh in zip(Q, z_held)]   # −Q − k_c (z − z_held): k_c is in the vertical stiffness
+            z, dz, y, dy = self._z, self._dz, self._y, self._dy
+            self._z = [a * p + b * v + c * F for p, v, F in zip(z, dz, Fz)]
+            self._dz = [d * p + e * v + f * F for p, v, F in zip(z, dz, Fz)]
+            self._y = [g * p + h * v + i * F for p, v, F in zip(y, dy, Y)]
+            self._dy = [j * p + k * v + m * F for p, v, F in zip(y, dy, Y)]
         self.t = t_end
 
     def motion(self, positions):
         """(z, dz, y, dy) of the rail at the eight wheels (m, m/s; z and y from the static state under
         the reference loads when given, else from the unloaded track)."""
-        return self.z - self._z_offset, self.dz.copy(), self.y - self._y_offset, self.dy.copy()
+        m = np.array((self._z, self._dz, self._y, self._dy))
+        m[0] -= self._z_offset
+        m[2] -= self._y_offset
+        return m[0], m[1], m[2], m[3]
