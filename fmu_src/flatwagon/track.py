@@ -613,8 +613,12 @@ class Track:
                 self.run_in)
         xs, kappa, cant, irr, run_in = tables
         last = len(xs) - 1
+        if irr is not None:
+            s0, ds, table = irr
+            top = len(table) - 2
         out = [0.0] * 24
         s_centre = float(s_centre)
+        # conditionals for numpy's clips (min(max()) costs two calls each; the inputs are finite)
         for w, x in enumerate(map(float, wheelset_x)):      # floats: numpy scalars are slower
             sw = s_centre + x
             j = bisect.bisect_right(xs, sw) - 1
@@ -627,15 +631,17 @@ class Track:
                 out[w] = (kappa[j + 1] - kappa[j]) / dx * (sw - x0) + kappa[j]
                 out[4 + w] = (cant[j + 1] - cant[j]) / dx * (sw - x0) + cant[j]
             if irr is not None:
-                s0, ds, table = irr
                 u = (sw - s0) / ds
-                i = min(max(int(u), 0), len(table) - 2)
-                f = min(max(u - i, 0.0), 1.0)
+                i = int(u)
+                i = 0 if i < 0 else top if i > top else i
+                f = u - i
+                f = 0.0 if f < 0.0 else 1.0 if f > 1.0 else f
                 (zl, zr, yl, yr), (zl1, zr1, yl1, yr1) = table[i], table[i + 1]
                 c = 1.0
                 if run_in is not None:
-                    v = min(max((sw - run_in[0]) / run_in[1], 0.0), 1.0)
-                    c = 0.5 * (1 - math.cos(math.pi * v))
+                    v = (sw - run_in[0]) / run_in[1]
+                    # the ends of the fade exactly: 0.5(1 − cos 0) = 0, 0.5(1 − cos π) = 1
+                    c = 0.0 if v <= 0.0 else 1.0 if v >= 1.0 else 0.5 * (1 - math.cos(math.pi * v))
                 k = 8 + 2 * w
                 out[k], out[k + 1] = c * (zl + (zl1 - zl) * f), c * (zr + (zr1 - zr) * f)
                 out[k + 8], out[k + 9] = c * (yl + (yl1 - yl) * f), c * (yr + (yr1 - yr) * f)
