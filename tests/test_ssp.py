@@ -100,7 +100,8 @@ def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
     there are those of position.s now: one Python call per new position, however many
     one-variable gets a host makes (OMSimulator: one per connection and per result column,
     each of which went through Python before); a new position or a restored state is
-    computed afresh."""
+    computed afresh. The set of position.s and doStep are the bridge's alone (position.s of
+    its feedthrough kind; armed with nothing to step): neither enters Python."""
     import gc
     unzip = extract(str(track_fmu), unzipdir=str(tmp_path / "u"))
     fmu, vr = _track_instance(track_fmu, unzip, md)
@@ -108,9 +109,11 @@ def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
     fmu.setReal([vr["position.s"]], [-123.25])        # finds this instance's Python slave
     slave, = [o for o in gc.get_objects() if type(o).__name__ == "TrackLayout" and hasattr(o, "_flags")
               and o._values[0] == -123.25]
-    calls = []
-    python_get = slave.get_real
+    calls, entered = [], []
+    python_get, python_set, python_step = slave.get_real, slave.set_real, slave.do_step
     slave.get_real = lambda vrs: calls.append(list(vrs)) or python_get(vrs)
+    slave.set_real = lambda vrs, values: entered.append("set") or python_set(vrs, values)
+    slave.do_step = lambda t, h: entered.append("doStep") or python_step(t, h)
     outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
     seen = {}
     try:
@@ -122,7 +125,7 @@ def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
             seen[s] = one_by_one
             fmu.doStep(k * 1e-3, 1e-3)
             assert fmu.getReal(outs) == one_by_one and len(calls) == 1     # no dynamics: the same
-        assert seen[0.0] != seen[37.25] != seen[12.5]
+        assert seen[0.0] != seen[37.25] != seen[12.5] and entered == []
         state = fmu.getFMUstate()
         fmu.setReal([vr["position.s"]], [37.25])
         assert fmu.getReal(outs) == seen[37.25]
@@ -130,7 +133,7 @@ def test_track_fmu_answers_gets_from_its_value_buffer(track_fmu, md, tmp_path):
         assert fmu.getReal(outs) == seen[12.5]
         fmu.freeFMUstate(state)
     finally:
-        del slave.get_real
+        del slave.get_real, slave.set_real, slave.do_step
         fmu.terminate()
         fmu.freeInstance()
 

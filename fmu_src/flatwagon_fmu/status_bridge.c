@@ -18,8 +18,10 @@
  *     slave shares its array of every Real variable (value reference = index), their kinds
  *     and two flags (address from get_string of VALUES_ADDRESS_VR); `ready` says the
  *     outputs in the buffer belong to the current state, `inputsSet` tells the next doStep
- *     to take the inputs from it. Any other call (parameters, outputs not ready) goes to
- *     Python as before, and
+ *     to take the inputs from it; an input of the kind `feedthrough` (one the outputs depend
+ *     on directly: TrackLayout's position.s) lowers `ready` when its value changes, so the
+ *     next get has Python compute the outputs. Any other call (parameters, outputs not
+ *     ready) goes to Python as before, and
  *   - takes fmi2DoStep without Python while the slave says it may (flag `armed`): the
  *     slave shares the address of the model's compiled communication step, a C function
  *     int32_t step(double t, double h, void* table), and of the table of its arrays, so a
@@ -27,7 +29,9 @@
  *     refused, diverged) the call goes to Python with the flag `tried` up, and Python reports
  *     the outcome the compiled step left without stepping again. A step leaves the outputs
  *     `stale`; the first fmi2GetReal after it has them computed by the model's compiled
- *     publish function, int32_t publish(void* table), and
+ *     publish function, int32_t publish(void* table); a slave armed without a step
+ *     function has nothing to step (TrackLayout: no state), and its doStep is the time's
+ *     bookkeeping alone, and
  *   - in a host that is not a Python process, makes the embedded Python ready before
  *     pythonfmu's library is loaded (pythonReady below): libpython loaded globally and the
  *     interpreter started (isolated PyConfig, its status checked: a failure is a message,
@@ -77,6 +81,7 @@
 #define VALUES_ADDRESS_VR 0x7FFFFFF1u
 #define LIFECYCLE_VR 0x7FFFFFF2u       /* get/set_string: the bridge's note kept in the slave's FMU state */
 #define KIND_INPUT 1                 /* kinds[vr], as the slave writes them */
+#define KIND_FEEDTHROUGH 4           /* an input the outputs depend on directly: a new value lowers `ready` */
 #define FLAG_READY 0                 /* flags[], shared with the slave */
 #define FLAG_INPUTS_SET 1
 #define FLAG_ARMED 2
@@ -1109,10 +1114,18 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     if (!variablesOf(b, 'R', vr, nvr, value, "fmi2SetReal")) return fmi2Error;
     if (b->values) {
         size_t i = 0;
-        for (; i < nvr && vr[i] < b->nValues && b->kinds[vr[i]] == KIND_INPUT; i++) {}
-        if (i == nvr) {                     /* inputs only: held until the next doStep */
-            for (i = 0; i < nvr; i++) b->values[vr[i]] = value[i];
-            if (nvr) b->flags[FLAG_INPUTS_SET] = 1;
+        for (; i < nvr && vr[i] < b->nValues
+               && (b->kinds[vr[i]] == KIND_INPUT || b->kinds[vr[i]] == KIND_FEEDTHROUGH); i++) {}
+        if (i == nvr) {                     /* inputs only: held until the next doStep, or ... */
+            for (i = 0; i < nvr; i++) {
+                if (b->kinds[vr[i]] == KIND_FEEDTHROUGH) {
+                    /* ... the next get: a new value (NaN included) has it computed in Python */
+                    if (!(b->values[vr[i]] == value[i])) b->flags[FLAG_READY] = 0;
+                } else {
+                    b->flags[FLAG_INPUTS_SET] = 1;
+                }
+                b->values[vr[i]] = value[i];
+            }
             return fmi2OK;
         }
     }
@@ -1301,6 +1314,10 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
     ENTER(PHASE_STEPPING, "fmi2DoStep");
+    if (b->values && !b->step && b->flags[FLAG_ARMED]) {   /* a slave with nothing to step (TrackLayout) */
+        b->time = t + h;
+        return fmi2OK;
+    }
     if (b->values && b->step && b->flags[FLAG_ARMED]) {
         if (b->step(t, h, b->stepTable)) {
             b->time = t + h;

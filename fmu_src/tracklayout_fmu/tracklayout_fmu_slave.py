@@ -30,9 +30,11 @@ imported under a private name read from `resources/tracklayout_build.json`. No n
 
 The status bridge answers fmi2GetReal from the value buffer while flags[READY] is up (a call
 through pythonfmu costs microseconds, and hosts such as OMSimulator get one variable per call):
-every change that moves the outputs (position.s, a parameter, a restored state) comes here
-and lowers it (`_stale`), the next get computes them here and raises it. No variable has the
-bridge's input kind, so fmi2SetReal always comes here; fmi2DoStep too (nothing to step).
+every change that moves the outputs lowers it, the next get computes them here and raises it.
+position.s has the bridge's feedthrough kind: the bridge stores it and lowers the flag when its
+value changes; a parameter or a restored state comes here (`_stale`). While flags[ARMED] is up
+(initialised, no failure) the bridge takes fmi2DoStep itself (nothing to step): a
+communication step costs no call into Python beyond the first get after position.s moved.
 
 Memory as in the FlatWagon slave (slave_support.py, shipped next to this file): pythonfmu's
 re-execution of this file at every instantiation gets the class of the first execution, and
@@ -59,7 +61,9 @@ LIFECYCLE_VR = 0x7FFFFFF2  # get/set_string: the status bridge's note (life-cycl
 DEFAULT_SCENARIO = "scenario.toml"
 DEFAULT_RUN_IN = 20.0      # m, as harness/scenarios/paper_curve.toml
 STATE_VERSION = 3          # 1 had no GUID and was serialised without the bridge's header; 2 no bridge note
-READY = 0                  # flags[READY] up: the outputs in the value buffer are those of position.s now
+READY, ARMED = 0, 2         # flags[READY] up: the outputs in the value buffer are those of position.s now;
+                           # flags[ARMED] up: the bridge takes doStep (status_bridge.c's FLAG_ARMED)
+KIND_FEEDTHROUGH = 4       # kinds[VR_S], status_bridge.c's: its set lowers flags[READY] in C
 N_FLAGS = 5                # as many flags as status_bridge.c indexes (FlatWagon's READY ... STALE)
 W, J = range(1, 5), ("left", "right")
 OUTPUT_NAMES = ([f"track.curvature[{w}]" for w in W] + [f"track.superelevation[{w}]" for w in W]
@@ -107,6 +111,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
         # never re-bound: the accessors and the status bridge hold them
         self._values = np.array([0.0] + [0.0] * N_OUT + list(defaults))
         self._kinds = np.zeros(len(self._values), np.int8)
+        self._kinds[VR_S] = KIND_FEEDTHROUGH
         self._flags = np.zeros(N_FLAGS, np.int32)
         self._scenario = DEFAULT_SCENARIO
         self._run_in = DEFAULT_RUN_IN
@@ -281,6 +286,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
             self._parse()
             self._compute()
             self._initialised = True
+            self._flags[ARMED] = 1
         except Exception as exc:
             self._failure = f"initialisation failed: {exc}"
             self._error(f"{self._failure}; the FMU cannot run with these values")
@@ -327,6 +333,7 @@ class TrackLayout(_support.StatusAndStubs, Fmi2Slave, metaclass=_support.Defined
         self._initialised = state["initialised"]
         self._failure = state["failure"]
         self._bridge_note = state["bridge"]
+        self._flags[ARMED] = 1 if self._initialised and self._failure is None else 0
         self._stale = True
 
     def _state_problem(self, state):
