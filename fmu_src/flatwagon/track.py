@@ -35,7 +35,7 @@ import csv
 import math
 import re
 from dataclasses import dataclass
-from functools import partial
+from functools import cached_property, partial
 from pathlib import Path
 from typing import Callable
 
@@ -599,19 +599,21 @@ class Track:
             out[..., 16:24] = (fade * val[..., 2:4]).reshape(sw.shape[:-1] + (8,))
         return out
 
+    @cached_property
+    def _scalar_tables(self):
+        """The layout, the irregularity table and the run-in as Python floats for fmu_inputs_at,
+        made at its first call (a native run never pays for the lists)."""
+        lay, irr = self.layout, self.irregularities
+        return (lay.s.tolist(), lay.kappa.tolist(), lay.cant.tolist(),
+                None if irr is None else (float(irr.s[0]), float(irr.ds), irr.table[:, :4].tolist()),
+                self.run_in)
+
     def fmu_inputs_at(self, s_centre: float, wheelset_x) -> list[float]:
         """fmu_inputs at one position as a list, in scalar Python arithmetic: the same operations
         as np.interp, _Profiles.sample and fade on floats (equal to fmu_inputs to 1e-15 of the
         values' size, tests/test_track.py; bisection instead of numpy's calls, whose per-call
         overhead, some 100 µs for the four wheelsets, was TrackLayout.fmu's cost per step)."""
-        tables = getattr(self, "_scalar_tables", None)
-        if tables is None:
-            lay, irr = self.layout, self.irregularities
-            tables = self._scalar_tables = (
-                lay.s.tolist(), lay.kappa.tolist(), lay.cant.tolist(),
-                None if irr is None else (float(irr.s[0]), float(irr.ds), irr.table[:, :4].tolist()),
-                self.run_in)
-        xs, kappa, cant, irr, run_in = tables
+        xs, kappa, cant, irr, run_in = self._scalar_tables
         last = len(xs) - 1
         if irr is not None:
             s0, ds, table = irr
