@@ -32,9 +32,8 @@ import math
 import numpy as np
 
 from .kernels import kernel
-from .parameters import ParameterError, _p
+from .parameters import N_WHEELS, N_WHEELSETS, ParameterError, _p
 
-N_WHEELSETS, N_WHEELS = 4, 8
 VERTICAL_LEFT, VERTICAL_RIGHT, LATERAL_LEFT, LATERAL_RIGHT = range(4)  # the four beams
 
 TABLE = (

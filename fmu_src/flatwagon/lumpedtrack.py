@@ -19,9 +19,8 @@ import math
 import numpy as np
 
 from .parameters import BY_NAME as WAGON_PARAMETERS
-from .parameters import ParameterError, _p
+from .parameters import N_WHEELS, N_WHEELSETS, ParameterError, _p
 
-N_WHEELSETS, N_WHEELS = 4, 8    # as flextrack.py's (which needs numba; the FMU of this one does not)
 
 # the wagon's own track parameters, same names, defaults and ranges
 TABLE = tuple(WAGON_PARAMETERS[name] for name in ("track.stiffness_z", "track.stiffness_y", "track.dissipation",

@@ -68,6 +68,10 @@ def _p(name, symbol, unit, default, tag, lo, hi, description, choices=()):
     return Parameter(name, symbol, unit, float(default), tag, float(lo), float(hi), description, tuple(choices))
 
 
+# the wagon's wheels, as the track models (flextrack.py, lumpedtrack.py) take their forces:
+# two bogies of two wheelsets, a wheel on each rail
+N_WHEELSETS, N_WHEELS = 4, 8
+
 TABLE: tuple[Parameter, ...] = (
     # running conditions
     _p("speed", "v", "m/s", 80 / 3.6, "paper", 1, 60, "running speed"),
