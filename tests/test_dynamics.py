@@ -299,8 +299,10 @@ def test_paper_variant_reproduces_the_reference_run():
     the load-following plate and the profile tables existed:
     harness/reference/FlatWagon_paper_ref.csv was written by make_reference.py (native
     Simulator, inputs of FlatWagon_in.csv as written) when those were the defaults, before
-    any of them; every one of its 67 outputs over the whole 2 s reference run is reproduced
-    to 1e-9 of its peak (the CSV's 10 significant digits)."""
+    any of them, with the iteration matrix then reused for 4 steps (solver.jacobian_reuse's
+    default until the profile pairs' flange roots made it 2); every one of its 67 outputs
+    over the whole 2 s reference run is reproduced to 1e-9 of its peak (the CSV's 10
+    significant digits)."""
     from pathlib import Path
 
     from flatwagon.scenario import read_csv
@@ -312,7 +314,8 @@ def test_paper_variant_reproduces_the_reference_run():
     written = read_csv(ref_dir / "FlatWagon_in.csv")
     inputs = np.column_stack([written.outputs[name] for name in FMU_INPUT_NAMES])
     ref = read_csv(ref_dir / "FlatWagon_paper_ref.csv")
-    sim = Simulator(sc.parameters.updated(PAPER_VARIANT), TrackInput(values=list(inputs[0]) + [0.0] * 16))
+    sim = Simulator(sc.parameters.updated({**PAPER_VARIANT, "solver.jacobian_reuse": 4}),
+                    TrackInput(values=list(inputs[0]) + [0.0] * 16))
     h = sc.communication_step
     rows = [sim.output_vector().copy()]
     for k in range(len(inputs) - 1):

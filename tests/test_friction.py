@@ -350,17 +350,17 @@ def test_host_time_arithmetic_does_not_change_the_results():
 
 def test_jacobian_reuse_changes_no_output_by_more_than_one_percent():
     """Default reuse against a fresh iteration matrix every step: every output within 1 % of
-    its peak, the accelerations in their 0–20 Hz band (body.ay_filtered, body.az_filtered).
-    On the paper's variant, for which the reuse was chosen (docs/solver.md); on the default
-    profile pair the largest difference is 4.0 % (wheel.Y[2].right), not yet looked into."""
-    paper = SHIFTED.updated(PAPER_VARIANT)
-    a = entry_outputs(paper)
-    b = entry_outputs(paper.updated({"solver.jacobian_reuse": 1}))
-    err = excursion_error(a, b)
+    its peak, the accelerations in their 0–20 Hz band (body.ay_filtered, body.az_filtered),
+    on the defaults (measured 0.70 %, wheels on their flange roots) and on the paper's variant
+    (0.01 %). On the default pair the matrix with the flange's curvature term and reused for
+    4 steps moved wheel.Y[2].right by 4.0 % of its peak (docs/solver.md)."""
     raw = [OUTPUT_NAMES.index(n) for n in ("body.ay", "body.az")]
-    checked = np.delete(err, raw)
     names = [n for k, n in enumerate(OUTPUT_NAMES) if k not in raw]
-    assert checked.max() < 0.01, names[int(np.argmax(checked))]
+    for params in (SHIFTED, SHIFTED.updated(PAPER_VARIANT)):
+        a = entry_outputs(params)
+        b = entry_outputs(params.updated({"solver.jacobian_reuse": 1}))
+        checked = np.delete(excursion_error(a, b), raw)
+        assert checked.max() < 0.01, names[int(np.argmax(checked))]
 
 
 def test_tiny_communication_steps_are_exact_small_steps():

@@ -757,9 +757,15 @@ def contact_tangent(q, v, c, ev, eh, dev, deh, widx, wyaw, cp, Kc, Cc, tmp, tabl
 @kernel
 def normal_tangent_tables(q, v, ev, eh, dev, deh, widx, cp, table, header, w, s, jr, Kc, Cc, av, gw, dex):
     """contact_tangent's normal-force part of one wheel (side s, rail coordinate jr) on the
-    tables: Σ over the pressing candidates and the principal one of kz ∇w_k ∇w_kᵀ + N_k ∂²h_k/∂u² ∇u ∇uᵀ (and cz for
+    tables: Σ over the pressing candidates and the principal one of kz ∇w_k ∇w_kᵀ (and cz for
     Cc), ∇w_k = s tan γ_k ∇y_rel − ∇z − s arm_k ∇θ; the rolling radius's part of ε_x through
-    ∂Δr_k/∂u, F-weighting left out (the W-method takes any matrix)."""
+    the candidates' ∂Δr_k/∂u weighted by their loads (ε_x is F-weighted; the loads stand in
+    for F, and a candidate starting to press enters with weight 0; summed unweighted, a flange
+    candidate's steep Δr doubled the yaw coupling). The normal force's curvature term
+    N_k ∂²h_k/∂u² ∇u∇uᵀ is left out: at the flange root of a real pair ∂²h/∂u² jumps between
+    table nodes (5800 1/m to 0 on gost_new_r65 at u = 7.4 mm) and changes within a reused
+    matrix's steps, so the results depended on the reuse (4 % of a guiding force's peak);
+    the W-method takes any matrix."""
     r, b2, kz, cz = cp[CP_R], cp[CP_B2], cp[CP_KZ], cp[CP_CZ]
     iy, iz, it = widx[w, 0], widx[w, 1], widx[w, 2]
     j = 2 * w + (0 if s > 0.0 else 1)
@@ -769,22 +775,30 @@ def normal_tangent_tables(q, v, ev, eh, dev, deh, widx, cp, table, header, w, s,
     w0 = ev[j] - q[iz] - s * b2 * q[it]
     pos = table_position(header, u, s * q[it])
     top = principal_candidate(table, header, pos)
+    n_sum, n_ddr, top_ddr = 0.0, 0.0, 0.0
     for k in range(int(header[HDR_K])):
         if k != top and candidate_idle(table, header, k, pos, w0):
             continue
-        st, pen, lift, tg, d2, dr, ddr, arm, _, _ = table_candidate(table, header, cp, k, pos, w0, dev[j] - v[iz], du,
-                                                                    v[it], s)
+        st, pen, lift, tg, _, _, ddr, arm, _, _ = table_candidate(table, header, cp, k, pos, w0, dev[j] - v[iz], du,
+                                                                  v[it], s)
         if st == 2 or (k != top and (w0 + lift <= 0.0 or pen <= 0.0)):
             continue
+        if k == top:
+            top_ddr = ddr
+        if pen > 0.0:
+            n_sum += pen
+            n_ddr += pen * ddr
         for m in range(6):
             gw[m] = s * tg * av[m]
-            dex[m] -= ddr / r * av[m]   # ∂(ε_x,l − ε_x,r): s² = 1
         gw[1] -= 1.0
         gw[2] -= s * arm
         for a in range(6):
             for b in range(6):
-                Kc[w, a, b] += kz * gw[a] * gw[b] + pen * d2 * av[a] * av[b]
+                Kc[w, a, b] += kz * gw[a] * gw[b]
                 Cc[w, a, b] += cz * gw[a] * gw[b]
+    ddr = n_ddr / n_sum if n_sum > 0.0 else top_ddr
+    for m in range(6):
+        dex[m] -= ddr / r * av[m]   # ∂(ε_x,l − ε_x,r): s² = 1
 
 
 @njit(cache=True)

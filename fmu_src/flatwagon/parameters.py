@@ -254,7 +254,7 @@ TABLE: tuple[Parameter, ...] = (
        "Hertz contact stiffness of the external track"),
     # numerics
     _p("solver.step", "", "s", 5e-4, "N", 1e-6, 5e-3, "internal integration step"),
-    _p("solver.jacobian_reuse", "", "1", 4, "N", 1, 1000,
+    _p("solver.jacobian_reuse", "", "1", 2, "N", 1, 1000,
        "steps an iteration matrix is reused (renewed earlier only when the step changes)"),
     _p("solver.max_communication_step", "", "s", 60.0, "N", 1e-3, 3600,
        "longest communication step the FMU accepts: a longer one is refused instead of "
