@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="c4fd927c-fdf6-11f1-8071-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T10:59:33+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="7400737e-fe07-11f1-bb1d-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T12:58:59+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
 	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="FlatWagon" canNotUseMemoryManagementFunctions="true"/>
 	<UnitDefinitions>
 		<Unit name="1">
@@ -788,7 +788,7 @@
 			<Real unit="s" min="1e-06" max="0.005" start="0.0005"/>
 		</ScalarVariable>
 		<ScalarVariable name="solver.jacobian_reuse" valueReference="241" description="steps an iteration matrix is reused (renewed earlier only when the step changes)" causality="parameter" variability="fixed" initial="exact">
-			<Real unit="1" min="1" max="1000" start="4"/>
+			<Real unit="1" min="1" max="1000" start="2"/>
 		</ScalarVariable>
 		<ScalarVariable name="solver.max_communication_step" valueReference="242" description="longest communication step the FMU accepts: a longer one is refused instead of blocking the host (at ~20x real time, 60 s of simulated time take ~3 s)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="s" min="0.001" max="3600" start="60"/>
