@@ -162,6 +162,20 @@ def test_equilibrium_is_relaxed_from_perfect_track():
     assert Q.sum() == pytest.approx(weight, rel=1e-6)
 
 
+def test_equilibrium_of_the_shifted_cargo_on_hollow_worn_wheels():
+    """gost_hollow4_r65 with Polach's law and the cargo shifted as in the paper's plan (A_x =
+    0.77 m, A_y = 0.1 m): Newton's method stalls on perfect track (83 N·m left in a bogie's
+    yaw, no descent along its step), the relaxation from there reaches f(q, 0) = 0 with the
+    weight on the wheels."""
+    p = Parameters({"contact.profile": "gost_hollow4_r65", "contact.creep_law": 1,
+                    "cargo.shift_x": 0.77, "cargo.shift_y": 0.1})
+    model = WagonModel(p)
+    q = model.equilibrium(TrackInput())
+    assert np.max(np.abs(model.forces(q, ZERO, TrackInput())[model.free])) < 1e-9 * _weight(p)
+    Q, _, _ = model.wheel_loads(q, ZERO, TrackInput())
+    assert Q.sum() == pytest.approx(_weight(p), rel=1e-6)
+
+
 def _weight(p):
     return p["gravity"] * (p["body.mass"] + p["cargo.mass"] + 2 * p["bolster.mass"]
                            + 4 * p["sideframe.mass"] + 4 * p["wheelset.mass"])

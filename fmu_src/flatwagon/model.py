@@ -367,14 +367,19 @@ class WagonModel:
         wheel to wheel press flanges and open or close contacts: the residual is far from
         linear, and following the inputs up from zero can stall where a contact changes
         state), the wagon is relaxed onto the track from its equilibrium on perfect track by
-        pseudo-transient continuation (_relaxed_equilibrium)."""
+        pseudo-transient continuation (_relaxed_equilibrium). On perfect track the relaxation
+        starts where Newton's method stalled: on a hollow-worn pair with Polach's law and the
+        shifted cargo (gost_hollow4_r65, A_x = 0.77 m, A_y = 0.1 m) the line search found no
+        descent along Newton's step at a residual of 83 N·m in a bogie's yaw."""
         track = track or TrackInput()
         q = np.zeros(self.n) if q0 is None else np.array(q0, float)
         try:
             return self._settle(q, q0, track, tol, max_iter)
-        except RuntimeError:
-            if q0 is not None or not np.any(track.values):
+        except NoEquilibrium as exc:
+            if q0 is not None:
                 raise
+            if not np.any(track.values):
+                return self._relaxed_equilibrium(exc.q, track, tol)
         return self._relaxed_equilibrium(self.equilibrium(TrackInput(), tol=tol, max_iter=max_iter),
                                          track, tol)
 
