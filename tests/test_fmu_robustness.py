@@ -278,16 +278,17 @@ def test_the_declared_minimum_is_accepted_and_runs(md, unzipdir, vr, name):
 
 def test_range_ends_of_the_stiffest_and_lightest_parameters_have_an_equilibrium():
     # the ends most likely to lose the static equilibrium (softest springs carry the
-    # 75 t load, lightest bodies); benchmarks/fuzz.py samples all the others. On the paper's
-    # variant: on the default profile pair track.stiffness_z = 1e6 N/m (its minimum, a wheel
-    # 57 mm into its rail) has none (NoEquilibrium), not yet looked into
+    # 75 t load, lightest bodies); benchmarks/fuzz.py samples all the others. On the defaults
+    # and on the paper's variant (track.stiffness_z's minimum is 10 MN/m: at 2 MN/m the
+    # default pair's wheels sink 51 mm into their rails and have no equilibrium)
     names = ["central.stiffness_z", "track.stiffness_z", "axlebox.stiffness_z", "cargo.mass", "speed"]
     by_name = {p.name: p for p in TABLE}
-    for name in names:
-        for x in (by_name[name].minimum, by_name[name].maximum):
-            sim = Simulator(Parameters({**PAPER_VARIANT, name: x}))
-            sim.advance(0.01)
-            assert np.isfinite(sim.out).all(), (name, x)
+    for variant in ({}, PAPER_VARIANT):
+        for name in names:
+            for x in (by_name[name].minimum, by_name[name].maximum):
+                sim = Simulator(Parameters({**variant, name: x}))
+                sim.advance(0.01)
+                assert np.isfinite(sim.out).all(), (variant, name, x)
 
 
 # -- 6. the bridge's own messages ---------------------------------------------------------

@@ -239,7 +239,10 @@ TABLE: tuple[Parameter, ...] = (
        "creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation "
        "(needs a profile pair)", ("carter", "polach")),
     # track, eqs. (31)-(32)
-    _p("track.stiffness_z", "k_z", "N/m", 70e6, "D", 1e6, 1e9, "vertical track stiffness per rail under one wheel"),
+    _p("track.stiffness_z", "k_z", "N/m", 70e6, "D", 1e7, 1e9,
+       "vertical track stiffness per rail under one wheel (from 10 MN/m, a very soft track: below it "
+       "the static wheel load sinks the rail by more than 10 mm, which the rigid profile pair's "
+       "contact does not describe; at 2 MN/m the default pair has no static equilibrium)"),
     _p("track.stiffness_y", "k_y", "N/m", 30e6, "E", 1e6, 1e9, "lateral track stiffness per rail under one wheel"),
     _p("track.dissipation", "χ", "s", 1.5e-3, "E", 0, 0.1, "track dissipation: damping = χ·stiffness"),
     _p("track.inertia_z", "a_pz", "kg", 500, "E", 0, 1e4, "vertical inertial track coefficient"),
