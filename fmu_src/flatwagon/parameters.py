@@ -243,7 +243,10 @@ TABLE: tuple[Parameter, ...] = (
        "creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation "
        "(needs a profile pair)", ("carter", "polach")),
     # track, eqs. (31)-(32)
-    _p("track.stiffness_z", "k_z", "N/m", 70e6, "D", 1e6, 1e9, "vertical track stiffness per rail under one wheel"),
+    _p("track.stiffness_z", "k_z", "N/m", 70e6, "D", 1e7, 1e9,
+       "vertical track stiffness per rail under one wheel (from 10 MN/m, a very soft track: below it "
+       "the static wheel load sinks the rail by more than 10 mm, which the rigid profile pair's "
+       "contact does not describe; at 2 MN/m the default pair has no static equilibrium)"),
     _p("track.stiffness_y", "k_y", "N/m", 30e6, "E", 1e6, 1e9, "lateral track stiffness per rail under one wheel"),
     _p("track.dissipation", "χ", "s", 1.5e-3, "E", 0, 0.1, "track dissipation: damping = χ·stiffness"),
     _p("track.inertia_z", "a_pz", "kg", 500, "E", 0, 1e4, "vertical inertial track coefficient"),
@@ -258,7 +261,7 @@ TABLE: tuple[Parameter, ...] = (
        "Hertz contact stiffness of the external track"),
     # numerics
     _p("solver.step", "", "s", 5e-4, "N", 1e-6, 5e-3, "internal integration step"),
-    _p("solver.jacobian_reuse", "", "1", 4, "N", 1, 1000,
+    _p("solver.jacobian_reuse", "", "1", 2, "N", 1, 1000,
        "steps an iteration matrix is reused (renewed earlier only when the step changes)"),
     _p("solver.max_communication_step", "", "s", 60.0, "N", 1e-3, 3600,
        "longest communication step the FMU accepts: a longer one is refused instead of "
