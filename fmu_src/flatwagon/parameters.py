@@ -75,7 +75,7 @@ TABLE: tuple[Parameter, ...] = (
     # geometry
     _p("wagon.half_base", "ℓ", "m", 4.86, "S", 1.0, 15.0, "half the wagon base 2ℓ = 9.72 m"),
     _p("bogie.half_wheelbase", "ℓ₁", "m", 0.925, "S", 0.5, 2.0, "half the bogie wheelbase 2ℓ₁ = 1.85 m"),
-    _p("bogie.model", "", "1", 0, "N", 0, 1,
+    _p("bogie.model", "", "1", 1, "N", 0, 1,
        "bogie model: 0 the paper's (eq. 9: both wheelsets yaw with the bolster; the warp restrained "
        "elastically), 1 three-piece (each wheelset yaws in its pedestals: clearance, friction and "
        "jaws; the wedges restrain the warp by friction, φ_y·a_w times the spring-set force)"),
