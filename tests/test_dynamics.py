@@ -206,6 +206,44 @@ def test_a_diverged_advance_keeps_the_inputs_of_the_last_good_point():
     assert np.all(sim.inputs[0:4] == 0.0)
 
 
+def test_advance_rows_is_set_input_values_and_advance_per_row():
+    """advance_rows (a staircase of inputs each held over one solver step: the irregular stretch
+    of studies/stability.py) gives bit for bit the state and outputs of set_input_values and
+    advance row by row, also when a row is refused or a step derails (the same error; the
+    state, inputs and outputs of the last good row)."""
+    def per_row(sim, rows, t_ends):
+        try:
+            for row, t in zip(rows, t_ends):
+                sim.set_input_values(row)
+                sim.advance(t)
+        except (InputError, DivergenceError) as exc:
+            return type(exc), str(exc)
+
+    def batched(sim, rows, t_ends):
+        try:
+            sim.advance_rows(rows, t_ends)
+        except (InputError, DivergenceError) as exc:
+            return type(exc), str(exc)
+
+    p = Parameters({"speed": 50.0})
+    t_ends = (np.arange(16000) + 1) * p["solver.step"]
+    omega = 2 * np.pi * (1.0 + 0.1 * np.arange(16))             # rad/s: 1-2.5 Hz, one per rail input
+    phase = omega * (t_ends[:, None] - 0.5 * p["solver.step"])   # held from mid-step, from 0
+    rows = np.zeros((16000, 40))
+    rows[:, 0:4] = 1 / 150.0                                   # a curve without cant: derails (above)
+    rows[:, 8:24], rows[:, 24:40] = 2e-3 * np.sin(phase), 2e-3 * omega * np.cos(phase)
+    refused = rows.copy()
+    refused[50, 16] = 0.2                                      # eta_h beyond its 0.05 m
+    for case, expected in ((rows[:40], None), (rows, DivergenceError), (refused, InputError)):
+        a, b = Simulator(p), Simulator(p)
+        got = per_row(a, case, t_ends[:len(case)])
+        assert (got and got[0]) is expected
+        assert batched(b, case, t_ends[:len(case)]) == got
+        assert b.t == a.t and np.array_equal(b.out, a.out)
+        for key, value in a.get_state().items():
+            assert np.array_equal(b.get_state()[key], value), key
+
+
 def test_shared_step_refuses_a_buffer_that_does_not_fit_and_reports_a_compiled_failure(monkeypatch):
     """The compiled code indexes the table's arrays without bounds checks: SharedStep checks
     the value buffer's layout first; an array of the wrong size inside the simulator makes the

@@ -1477,6 +1477,32 @@ def outputs_packed(q, v, t, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out):
 
 
 @kernel
+def advance_rows_packed(rows, t_ends, ctl, clock, q, v, inputs, previous, t_inputs, limits, slip, filt, fb, ib, sp,
+                        wb, ab, acc_rows, out):
+    """Simulator.advance_rows: for each row k of `rows` (40 track input values, TrackInput
+    layout) accept_inputs at clock[0], then advance_state to t_ends[k] (s), as set_input_values
+    and advance would, the outputs only after the last row (they depend on the state alone, so
+    skipping them in between changes nothing else). Stops at the first refused row or failed
+    step: returns (k, refused input or −1); the outcome in ctl as _advance_c writes it."""
+    if not sizes_match(q, v, inputs, slip, filt, fb, ib, sp, ab, acc_rows, out) or wb.shape[0] != WORK_SIZE:
+        raise ValueError("advance_rows_packed: an array's size does not match the model")
+    mats, work, aux = unpack_mats(fb, ib, sp), unpack_work(wb), unpack_aux(ab, acc_rows)
+    for k in range(rows.shape[0]):
+        bad = accept_inputs(rows[k], inputs, previous, clock[0], t_inputs, limits)
+        if bad >= 0:
+            return k, bad
+        t, status, detail = advance_state(q, v, clock[0], t_ends[k], ctl[CTL_STEP], int(ctl[CTL_REUSE]), inputs,
+                                          slip, filt, mats, work)
+        ctl[CTL_STATUS], ctl[CTL_DETAIL], ctl[CTL_TIME] = status, detail, t
+        if status != STATUS_OK:
+            return k, -1
+        clock[0] = t
+    output_vector(q, v, clock[0], inputs[0:8], inputs[8:16], inputs[16:24], inputs[24:32], inputs[32:40],
+                  slip, filt, mats, aux, out)
+    return rows.shape[0], -1
+
+
+@kernel
 def publish(out, index, values, lo, flags):
     """The outputs into an FMU's shared value buffer, values[lo + k] = out[index[k]], and
     flags[0] (ready) = 1 when they are all finite, else 0 (status_bridge.c then asks Python);

@@ -188,6 +188,32 @@ class Simulator:
             raise RuntimeError("the compiled step raised (numba printed the error on stderr)")
         self._finish(float(ctl[kn.CTL_TIME]), int(ctl[kn.CTL_STATUS]), int(ctl[kn.CTL_DETAIL]))
 
+    def advance_rows(self, rows, t_ends):
+        """Hold each row of `rows` (40 track input values each, TrackInput layout) from the time
+        reached to its entry of `t_ends` (s, increasing): set_input_values and advance per row
+        in one compiled call, the outputs computed after the last row only (a staircase of
+        inputs held over single solver steps costs about half as much). Raises as they would,
+        with the state, inputs and outputs those of the last good row."""
+        rows, t_ends = np.ascontiguousarray(rows, float), np.ascontiguousarray(t_ends, float)
+        if rows.ndim != 2 or rows.shape[1] != 40 or t_ends.shape != rows.shape[:1]:
+            raise InputError(f"advance_rows takes rows of 40 track input values and one end time per row, "
+                             f"not {rows.shape} and {t_ends.shape}")
+        if rows.shape[0] and not t_ends[0] >= self._clock[0]:
+            raise ValueError(f"t_end = {t_ends[0]!r} is before the current time {self.t!r}")
+        ctl = self._ctl
+        ctl[kn.CTL_STATUS] = kn.STATUS_OK
+        done, bad = kn.advance_rows_packed(rows, t_ends, ctl, self._clock, self.q, self.v, self.inputs, self._previous,
+                                           self._t_inputs, TrackInput.LIMITS, self.slip, self.filters,
+                                           *self.model.packed, self._work, self._aux, self._acc_rows, self.out)
+        self._inputs_new = False
+        if bad >= 0:
+            self._compute_outputs()
+            raise InputError(self._refusal(rows[done], bad))
+        if done < rows.shape[0]:             # the kernel put the state back; the failed row's inputs go back here
+            self.inputs[:] = self._previous
+            self._compute_outputs()
+            self._finish(float(ctl[kn.CTL_TIME]), int(ctl[kn.CTL_STATUS]), int(ctl[kn.CTL_DETAIL]))
+
     def publish(self, values, index, lo: int, flags):
         """The outputs of the state now, computed afresh (after SharedStep steps `out` is
         stale), into a shared value buffer, as a SharedStep's publish does."""

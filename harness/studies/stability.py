@@ -98,11 +98,11 @@ def observe(sim: Simulator, duration: float, scale: float, inputs=None) -> Run:
     ys = np.empty((n, 4))
     names = [f"wheelset.y[{w + 1}]" for w in range(4)]
     win = min(int(round(window_length(params, speed) / SAMPLE)), n // 2)
+    held = (np.arange(per) + 1) / per
     for k in range(n):
         try:
-            for i in range(per):
-                sim.set_input_values(inputs[k * per + i])
-                sim.advance(t0 + (k + (i + 1) / per) * SAMPLE)
+            if per:
+                sim.advance_rows(inputs[k * per:(k + 1) * per], t0 + (k + held) * SAMPLE)
             sim.advance(t0 + (k + 1) * SAMPLE)
         except DivergenceError as exc:
             amp = float(np.max(np.ptp(ys[:max(k, 1)], axis=0)) / 2) if k else scale
