@@ -18,7 +18,7 @@ from fmpy.fmi2 import fmi2Error
 
 from flatwagon import PAPER_VARIANT, TABLE, Parameters
 from flatwagon import kernels as kn
-from flatwagon.topology import N
+from flatwagon.topology import N_THREE_PIECE as N     # the FMU's default bogie's coordinates
 from flatwagon.simulator import Simulator
 from leaks import garbage_modules, slave_classes
 from test_fmu import H, Log, close, make, md, unzipdir, vr, fmu_path  # noqa: F401 (fixtures)

@@ -196,7 +196,7 @@ def test_three_piece_warp_loop_against_the_hand_calculation():
     Stuck: slope k_e + 2k_cψ,ps; sliding: exactly k_e ω ± 2F_w; a cycle of amplitude A
     dissipates 2·4F_w(A − F_w/k_cψ,ps) (the elasto-plastic loop). The paper's bogie
     (bogie.model = 0, F_cψ = 0) has no loop."""
-    p = Parameters({"bogie.model": 1})
+    p = Parameters()                                           # the default three-piece bogie
     F_w = p["central.wedge_lever"] * p["central.friction_coefficient_y"] * LOADED_SET
     assert F_w == pytest.approx(2.0e3, rel=1e-3)
     k_ps = p["central.preslip_stiffness_yaw"]
@@ -210,7 +210,7 @@ def test_three_piece_warp_loop_against_the_hand_calculation():
     sliding = first & (omega > 1.01 * F_w / k_ps)
     assert moment[sliding] - k_e * omega[sliding] == pytest.approx(2 * F_w, rel=1e-6)
     assert loop_energy(omega, moment) == pytest.approx(2 * 4 * F_w * (A - F_w / k_ps), rel=2e-3)
-    omega, moment = quasi_static_loop(Parameters(), 12, A)
+    omega, moment = quasi_static_loop(Parameters({"bogie.model": 0}), 12, A)
     assert abs(loop_energy(omega, moment)) < 1e-6 * 2 * 4 * F_w * A
     assert moment == pytest.approx(k_e * omega, rel=1e-6, abs=1e-3)
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from flatwagon import ParameterError
+from flatwagon import ParameterError, TrackInput
 from flatwagon.scenario import RunResult
 from flatwagon.scenario import run as native_run
 from flatwagon_harness import cli
@@ -319,9 +319,14 @@ def test_fmu_run_agrees_with_the_native_model(fmu, tmp_path):
     sc = load_scenario(path)
     res = run_fmu(fmu, sc)
 
-    class FromStart:  # the native run starts its track at the wagon centre's s = 0
+    class FromStart:
+        """The scenario's track from the wagon centre's s = 0, where the native run starts; there
+        (its equilibrium and first step) without the irregularities' rates, as the FMU holds its
+        first inputs (rates zero at the first setting): on the three-piece bogie the rates' creep
+        moves the equilibrium by 37 µm in cargo.y, 1 % of the run's span."""
         def inputs(self, s, x_w, v):
-            return sc.track.inputs(sc.start + s, x_w, v)
+            held = sc.track.inputs(sc.start + s, x_w, v)
+            return held if abs(s) > 1e-6 else TrackInput(values=[*held.values[:24], *[0.0] * 16])
 
     nat = native_run(sc.parameters, FromStart(), sc.duration, sc.output_interval, sc.communication_step)
     assert res.error is None and res.time == pytest.approx(nat.time)

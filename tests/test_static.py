@@ -4,14 +4,13 @@ import pytest
 
 from flatwagon import PAPER_VARIANT, Parameters, TrackInput, WagonModel
 from flatwagon.simulator import Simulator
-from flatwagon.topology import N, Y
+from flatwagon.topology import Y
 
-ZERO = np.zeros(N)
 
 
 def loads(model):
     q = model.equilibrium()
-    Q, Yl, _ = model.wheel_loads(q, ZERO, TrackInput())
+    Q, Yl, _ = model.wheel_loads(q, np.zeros_like(q), TrackInput())
     return q, Q, Yl
 
 
@@ -136,7 +135,7 @@ def test_centre_plate_and_side_bearers_against_the_roll_balance():
         for i in range(2):
             alpha = q[ROLL] - q[bolster_roll(i)]
             assert alpha == pytest.approx(-np.sign(M) * x, rel=1e-6)
-        Kt, _ = model.tangent(q, ZERO, TrackInput())
+        Kt, _ = model.tangent(q, np.zeros_like(q), TrackInput())
         slope = _plate_moment_and_slope(x, k_cp, cap)[1] + (k_sb * b * b if b * x > gap else 0.0)
         assert k_cp - (Kt - assembled)[ROLL, bolster_roll(0)] == pytest.approx(slope, rel=1e-6)
 
@@ -144,21 +143,22 @@ def test_centre_plate_and_side_bearers_against_the_roll_balance():
 def test_equilibrium_is_relaxed_from_perfect_track():
     """Irregularities of a few mm, different at every wheel (flanges in contact): Newton's
     method from the vertical start does not converge, the relaxation from the perfect track
-    reaches f(q, 0) = 0 with the weight on the wheels."""
+    reaches f(q, 0) = 0 with the weight on the wheels. On the paper's square bogie: on the
+    three-piece one Newton converges from this start, which would not exercise the relaxation."""
     from flatwagon.model import VERTICAL
-    p = Parameters()
+    p = Parameters({"bogie.model": 0})
     model = WagonModel(p)
     ev = np.array([-4.0, 4.0, 3.0, -6.0, -2.0, -1.0, 3.0, -1.0]) * 1e-3
     eh = np.array([1.0, 5.0, 4.0, -2.0, -1.0, -2.0, -6.0, -5.0]) * 1e-3
     track = TrackInput(values=np.concatenate([np.zeros(8), ev, eh, np.zeros(16)]))
     with pytest.raises(RuntimeError):
-        q = model._newton(np.zeros(N), VERTICAL, track, 1e-9, 100)
-        model._newton(q, np.arange(1, N), track, 1e-9, 100)
+        q = model._newton(np.zeros(model.n), VERTICAL, track, 1e-9, 100)
+        model._newton(q, np.arange(1, model.n), track, 1e-9, 100)
     q = model.equilibrium(track)
     weight = p["gravity"] * (p["body.mass"] + p["cargo.mass"] + 2 * p["bolster.mass"]
                              + 4 * p["sideframe.mass"] + 4 * p["wheelset.mass"])
-    assert np.max(np.abs(model.forces(q, ZERO, track)[1:])) < 1e-9 * weight
-    Q, _, _ = model.wheel_loads(q, ZERO, track)
+    assert np.max(np.abs(model.forces(q, np.zeros_like(q), track)[1:])) < 1e-9 * weight
+    Q, _, _ = model.wheel_loads(q, np.zeros_like(q), track)
     assert Q.sum() == pytest.approx(weight, rel=1e-6)
 
 
@@ -199,7 +199,7 @@ def test_equilibrium_over_the_whole_irregularity_range():
     assert limit == TrackInput.FIELDS[3][4] == 0.05
     for ev, eh, tame in _irregularity_cases(limit):
         sim = Simulator(p, TrackInput(eta_v=ev, eta_h=eh, eta_v_rate=np.zeros(8), eta_h_rate=np.zeros(8)))
-        Q, _, _ = sim.model.wheel_loads(sim.q, ZERO, sim.track)
+        Q, _, _ = sim.model.wheel_loads(sim.q, np.zeros_like(sim.q), sim.track)
         assert Q.sum() == pytest.approx(_weight(p), rel=1e-6), (ev, eh)
         q0 = sim.q.copy()
         try:

@@ -6,8 +6,8 @@ from flatwagon import Parameters, WagonModel
 from flatwagon import topology as tp
 
 P = Parameters({"cargo.shift_x": 0.77, "cargo.shift_y": 0.1})
-MODEL = WagonModel(P)
-THREE_PIECE = WagonModel(P.updated({"bogie.model": 1}))
+MODEL = WagonModel(P)                                      # the default three-piece bogie
+SQUARE = WagonModel(P.updated({"bogie.model": 0}))         # the paper's square bogie (eq. 9)
 
 
 def rigid_motion(translation, rotation, model=MODEL):
@@ -45,7 +45,7 @@ def rigid_motion(translation, rotation, model=MODEL):
     ((0.0, 0.01, 0.0), (0, 0, 0)), ((0.0, 0.0, 0.01), (0, 0, 0)), ((0.01, 0, 0), (0, 0, 0)),
     ((0, 0, 0), (0.0, 0.0, 1e-3)), ((0, 0, 0), (1e-3, 0.0, 0.0)), ((0, 0, 0), (0.0, 1e-3, 0.0)),
 ])
-@pytest.mark.parametrize("model", [MODEL, THREE_PIECE], ids=["paper", "three-piece"])
+@pytest.mark.parametrize("model", [SQUARE, MODEL], ids=["paper", "three-piece"])
 def test_rigid_motion_of_the_suspension_deforms_no_element(translation, rotation, model):
     """Every suspension and securing deformation vanishes when the wagon moves as a rigid
     body — which needs the body yaw ψ, not ψ_g, in eqs. (11)-(12) (departure 3) and the
@@ -72,7 +72,7 @@ def test_pedestals_in_a_curve_follow_the_chord_geometry(radius, cant):
     (the square bogie) leaves every pedestal undeformed, a radial one (ψ_w = 0) has moved
     each by s_j b κ a_m; with the side frames square to the bolster, Δx = −s_j b times the
     adapters' yaw deformation ψ_fi − (ψ_w + κa_m), an element written independently."""
-    m, p = THREE_PIECE, P
+    m, p = MODEL, P
     kappa, b, l1 = 1 / radius, p["suspension.half_spacing"], p["bogie.half_wheelbase"]
     c = np.concatenate([[kappa] * 4, [cant] * 4])
     rng = np.random.default_rng(19)
@@ -135,13 +135,13 @@ def test_bogie_yaw_inertia():
     k = tp.bogie_yaw(0)
     expected = (P["bolster.inertia_z"] + 2 * P["wheelset.inertia_x"]
                 + 2 * P["sideframe.mass"] * P["suspension.half_spacing"] ** 2)
-    assert MODEL.M[k, k] == pytest.approx(expected)
+    assert SQUARE.M[k, k] == pytest.approx(expected)
     # the three-piece bogie: the wheelsets yaw on their own coordinates, with I_zk each
-    assert THREE_PIECE.M[k, k] == pytest.approx(expected - 2 * P["wheelset.inertia_x"])
+    assert MODEL.M[k, k] == pytest.approx(expected - 2 * P["wheelset.inertia_x"])
     for w in range(4):
         kw = tp.wheelset_yaw(w)
-        assert THREE_PIECE.M[kw, kw] == pytest.approx(P["wheelset.inertia_x"])
-        assert np.count_nonzero(THREE_PIECE.M[kw]) == 1
+        assert MODEL.M[kw, kw] == pytest.approx(P["wheelset.inertia_x"])
+        assert np.count_nonzero(MODEL.M[kw]) == 1
 
 
 def test_gravity_roll_stiffness_of_the_sprung_masses():
@@ -150,7 +150,7 @@ def test_gravity_roll_stiffness_of_the_sprung_masses():
     pendulum: −g[(m + m_g) h_w + m_g (h_g − h_b)] (the bolsters at the spring plane add nothing)."""
     g, hw = P["gravity"], P["body.height_above_springs"]
     c = P["cargo.height"] - P["body.height"]
-    roll = np.zeros(tp.N)
+    roll = np.zeros(MODEL.n)
     roll[[tp.ROLL, tp.Y, tp.CARGO_Y, tp.bolster_roll(0), tp.bolster_roll(1)]] = 1.0, -hw, -(hw + c), 1.0, 1.0
     expected = -g * ((P["body.mass"] + P["cargo.mass"]) * hw + P["cargo.mass"] * c)
     assert roll @ MODEL.K_geometric @ roll == pytest.approx(expected, rel=1e-3)
@@ -161,7 +161,7 @@ def test_gravity_roll_stiffness_of_the_body_rocking_on_its_centre_plates():
     pendulum on the pivot at h_cp, −g[(m + m_g)(h_b − h_cp) + m_g (h_g − h_b)]."""
     g, h = P["gravity"], P["body.height"] - P["centre_plate.height"]
     c = P["cargo.height"] - P["body.height"]
-    rock = np.zeros(tp.N)
+    rock = np.zeros(MODEL.n)
     rock[[tp.ROLL, tp.Y, tp.CARGO_Y]] = 1.0, -h, -(h + c)
     expected = -g * ((P["body.mass"] + P["cargo.mass"]) * h + P["cargo.mass"] * c)
     assert rock @ MODEL.K_geometric @ rock == pytest.approx(expected, rel=1e-3)
