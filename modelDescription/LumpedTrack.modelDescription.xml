@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LumpedTrack" guid="1a65980c-fe08-11f1-a0bd-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:03:38+00:00" variableNamingConvention="structured" description="The wagon's internal track per wheel (rail masses on the track springs) as a track model: wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="LumpedTrack" guid="7ed4bd08-fe09-11f1-bd63-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:13:36+00:00" variableNamingConvention="structured" description="The wagon's internal track per wheel (rail masses on the track springs) as a track model: wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="LumpedTrack" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="N">

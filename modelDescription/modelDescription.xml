@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="7400737e-fe07-11f1-bb1d-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T12:58:59+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="fef9936a-fe08-11f1-99b2-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:10:02+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
 	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="FlatWagon" canNotUseMemoryManagementFunctions="true"/>
 	<UnitDefinitions>
 		<Unit name="1">
@@ -506,7 +506,7 @@
 			<Real unit="m" min="0.5" max="2" start="0.925"/>
 		</ScalarVariable>
 		<ScalarVariable name="bogie.model" valueReference="147" description="bogie model: 0 the paper's (eq. 9: both wheelsets yaw with the bolster; the warp restrained elastically), 1 three-piece (each wheelset yaws in its pedestals: clearance, friction and jaws; the wedges restrain the warp by friction, φ_y·a_w times the spring-set force)" causality="parameter" variability="fixed" initial="exact">
-			<Real unit="1" min="0" max="1" start="0"/>
+			<Real unit="1" min="0" max="1" start="1"/>
 		</ScalarVariable>
 		<ScalarVariable name="suspension.half_spacing" valueReference="148" description="half the lateral distance of spring sets and axle boxes (2b = 2b₁ = 2.036 m) (b, b₁)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="m" min="0.5" max="1.5" start="1.018"/>
