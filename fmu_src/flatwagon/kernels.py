@@ -210,7 +210,7 @@ def candidate_at(table, header, k, status, at, t, wt):
     """contact_lookup of candidate k at a table_position (the grid position is the same for
     every candidate of a wheel)."""
     base, sm, sj = _node(header, k, at)
-    if table[_cells(header) + at * 2 * int(header[HDR_K]) + int(header[HDR_K]) + k] == CELL_NONE:
+    if table[_interval_cells(header, at) + int(header[HDR_K]) + k] == CELL_NONE:
         return 2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     du = header[HDR_DU]
     lift, p0, p1, g0, g1 = _hermite_lift(table, header, base, sm, sj, t, wt)
@@ -251,13 +251,27 @@ def _cells(header):
 
 
 @inline_kernel
+def _interval_cells(header, at):
+    """Where table interval `at`'s cells start (contact_tables.pack): the K candidates' lift
+    bounds, then their K kinds."""
+    return _cells(header) + at * 2 * int(header[HDR_K])
+
+
+@inline_kernel
+def _may_be_highest(kind, inside):
+    """Whether a candidate of this interval kind can be the highest at a position (inside: within
+    the grids, where CELL_LOW marks a candidate that never is)."""
+    return kind != CELL_NONE and not (inside and kind == CELL_LOW)
+
+
+@inline_kernel
 def candidate_idle(table, header, k, pos, w0):
     """Whether candidate k of a wheel at table_position `pos` adds nothing to the wheel's
     forces, known without looking it up: no contact on the interval, or (inside the grids)
     never the highest candidate there and its lift bound short of penetrating (w0 + h ≤ 0,
     w0 as in table_candidate)."""
     K = int(header[HDR_K])
-    c = _cells(header) + pos[1] * 2 * K + k
+    c = _interval_cells(header, pos[1]) + k
     kind = table[c + K]
     if kind == CELL_NONE:
         return True
@@ -334,22 +348,19 @@ def principal_candidate(table, header, pos):
     the grids only the interval's possible highest candidates are looked at (their lifts only),
     none when there is one."""
     K = int(header[HDR_K])
-    kinds = _cells(header) + pos[1] * 2 * K + K
+    kinds = _interval_cells(header, pos[1]) + K
     t, wt = pos[2], pos[3]
     inside = 0.0 <= t <= 1.0 and 0.0 <= wt <= 1.0
     best, top, n_top = -1, NO_CONTACT, 0
     for k in range(K):
-        kind = table[kinds + k]
-        if kind == CELL_NONE or (inside and kind == CELL_LOW):
-            continue
-        n_top += 1
-        best = k
+        if _may_be_highest(table[kinds + k], inside):
+            n_top += 1
+            best = k
     if n_top < 2 and inside:
         return best
     best = -1
     for k in range(K):
-        kind = table[kinds + k]
-        if kind == CELL_NONE or (inside and kind == CELL_LOW):
+        if not _may_be_highest(table[kinds + k], inside):
             continue
         base, sm, sj = _node(header, k, pos[1])
         lift = _hermite_lift(table, header, base, sm, sj, t, wt)[0]
