@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexTrack" guid="7d14145a-fe09-11f1-980e-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:13:33+00:00" variableNamingConvention="structured" description="Two R65 rails on discrete pad-sleeper-ballast supports (Euler-Bernoulli beams, Newmark): wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexTrack" guid="ccafc69c-fe10-11f1-b612-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T14:05:53+00:00" variableNamingConvention="structured" description="Two R65 rails on discrete pad-sleeper-ballast supports (Euler-Bernoulli beams, Newmark): wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="FlexTrack" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LumpedTrack" guid="7ed4bd08-fe09-11f1-bd63-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:13:36+00:00" variableNamingConvention="structured" description="The wagon's internal track per wheel (rail masses on the track springs) as a track model: wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="LumpedTrack" guid="cdcdbe58-fe10-11f1-ac66-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T14:05:55+00:00" variableNamingConvention="structured" description="The wagon's internal track per wheel (rail masses on the track springs) as a track model: wheel forces in, rail motion at the contact points out (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="LumpedTrack" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="N">
@@ -186,7 +186,7 @@
     <ScalarVariable name="rail.vy[4].right" valueReference="51" description="rail lateral velocity at the contact point (left), wheelset 4 right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable name="track.stiffness_z" valueReference="52" description="vertical track stiffness per rail under one wheel [[1e+06, 1e+09] N/m]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="track.stiffness_z" valueReference="52" description="vertical track stiffness per rail under one wheel (from 10 MN/m, a very soft track: below it the static wheel load sinks the rail by more than 10 mm, which the rigid profile pair's contact does not describe; at 2 MN/m the default pair has no static equilibrium) [[1e+07, 1e+09] N/m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="70000000" />
     </ScalarVariable>
     <ScalarVariable name="track.stiffness_y" valueReference="53" description="lateral track stiffness per rail under one wheel [[1e+06, 1e+09] N/m]" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TrackLayout" guid="7b870f66-fe09-11f1-9e46-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:13:30+00:00" variableNamingConvention="structured" description="Track layout and irregularities of a FlatWagon scenario as the 24 track inputs of the wagon at its wheelsets (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="TrackLayout" guid="cbc77b4e-fe10-11f1-b12e-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T14:05:51+00:00" variableNamingConvention="structured" description="Track layout and irregularities of a FlatWagon scenario as the 24 track inputs of the wagon at its wheelsets (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="TrackLayout" canNotUseMemoryManagementFunctions="true" />
   <UnitDefinitions>
     <Unit name="1/m">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="fef9936a-fe08-11f1-99b2-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T13:10:02+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlatWagon" guid="8407ffd6-fe10-11f1-a21e-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-22T14:03:51+00:00" variableNamingConvention="structured" description="44-DOF (48 with the three-piece bogie) flat wagon-cargo-track model with a shifted cargo centre of mass (FMI 2.0 Co-Simulation)" author="FlatWagon" license="MIT" version="0.1.0">
 	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="FlatWagon" canNotUseMemoryManagementFunctions="true"/>
 	<UnitDefinitions>
 		<Unit name="1">
@@ -760,8 +760,8 @@
 		<ScalarVariable name="contact.creep_law" valueReference="231" description="creep law: 0 Carter / eq. (29), 1 Hertz ellipse + Kalker coefficients + Polach saturation (needs a profile pair)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="1" min="0" max="1" start="1"/>
 		</ScalarVariable>
-		<ScalarVariable name="track.stiffness_z" valueReference="232" description="vertical track stiffness per rail under one wheel (k_z)" causality="parameter" variability="fixed" initial="exact">
-			<Real unit="N/m" min="1000000" max="1000000000" start="70000000"/>
+		<ScalarVariable name="track.stiffness_z" valueReference="232" description="vertical track stiffness per rail under one wheel (from 10 MN/m, a very soft track: below it the static wheel load sinks the rail by more than 10 mm, which the rigid profile pair's contact does not describe; at 2 MN/m the default pair has no static equilibrium) (k_z)" causality="parameter" variability="fixed" initial="exact">
+			<Real unit="N/m" min="10000000" max="1000000000" start="70000000"/>
 		</ScalarVariable>
 		<ScalarVariable name="track.stiffness_y" valueReference="233" description="lateral track stiffness per rail under one wheel (k_y)" causality="parameter" variability="fixed" initial="exact">
 			<Real unit="N/m" min="1000000" max="1000000000" start="30000000"/>
