@@ -4,10 +4,7 @@ import pytest
 
 from flatwagon import PAPER_VARIANT, Parameters, TrackInput, WagonModel
 from flatwagon.simulator import Simulator
-from flatwagon.topology import N, Y, bogie_yaw, frame_y, wheelset_y
-
-ZERO = np.zeros(N)
-
+from flatwagon.topology import Y, bogie_yaw, frame_y, wheelset_y
 
 def curve(radius, cant=0.0):
     return TrackInput(curvature=[1 / radius] * 4, superelevation=[cant] * 4)
@@ -19,7 +16,7 @@ def test_lateral_wheel_forces_balance_the_unbalanced_centripetal_force(shifted_m
     m, p = shifted_model, shifted_model.params
     track = curve(radius, cant)
     q = m.equilibrium(track)
-    _, Yl, _ = m.wheel_loads(q, ZERO, track)
+    _, Yl, _ = m.wheel_loads(q, np.zeros(m.n), track)
     a_q = p["speed"] ** 2 / radius - p["gravity"] * cant / (2 * p["track.half_rail_spacing"])
     mass = (p["body.mass"] + p["cargo.mass"] + 2 * p["bolster.mass"] + 4 * p["sideframe.mass"]
             + 4 * p["wheelset.mass"])
@@ -112,7 +109,7 @@ def test_load_transfer_follows_the_exact_moment_balance(shift, radius, cant):
     track = curve(radius, cant)
     c = np.concatenate([track.curvature, track.superelevation])
     q = m.equilibrium(track)
-    Q, _, _ = m.wheel_loads(q, ZERO, track)
+    Q, _, _ = m.wheel_loads(q, np.zeros(m.n), track)
     g, kappa, b2 = p["gravity"], 1 / radius, p["wheel.half_contact_spacing"]
     a_q = p["speed"] ** 2 * kappa - g * cant / (2 * p["track.half_rail_spacing"])
     lay = m.layout

@@ -171,8 +171,8 @@ def test_equilibrium_of_the_shifted_cargo_on_hollow_worn_wheels():
                     "cargo.shift_x": 0.77, "cargo.shift_y": 0.1})
     model = WagonModel(p)
     q = model.equilibrium(TrackInput())
-    assert np.max(np.abs(model.forces(q, ZERO, TrackInput())[model.free])) < 1e-9 * _weight(p)
-    Q, _, _ = model.wheel_loads(q, ZERO, TrackInput())
+    assert np.max(np.abs(model.forces(q, np.zeros_like(q), TrackInput())[model.free])) < 1e-9 * _weight(p)
+    Q, _, _ = model.wheel_loads(q, np.zeros_like(q), TrackInput())
     assert Q.sum() == pytest.approx(_weight(p), rel=1e-6)
 
 
@@ -230,3 +230,16 @@ def test_equilibrium_over_the_whole_irregularity_range():
         q0 = sim.q.copy()
         sim.advance(0.2)
         assert np.max(np.abs(sim.q[1:] - q0[1:])) < 1e-7, (ev, eh)
+
+
+def test_a_state_of_another_bogie_model_is_refused_naming_the_sizes():
+    """The kernels read q and v without bounds checks: a square bogie's 44 coordinates given to
+    the three-piece model (48) are refused, not read past their end."""
+    model = WagonModel(Parameters({"bogie.model": 1}))
+    square = WagonModel(Parameters({"bogie.model": 0}))
+    assert (model.n, square.n) == (48, 44)
+    q = model.equilibrium()
+    with pytest.raises(ValueError, match=r"model's 48 coordinates \(bogie.model = 1\).*\(44,\)"):
+        model.wheel_loads(q, np.zeros(square.n), TrackInput())
+    with pytest.raises(ValueError, match="48 coordinates"):
+        model.forces(np.zeros(square.n), np.zeros(square.n), TrackInput())

@@ -301,6 +301,16 @@ class WagonModel:
         return _ELIMINATION[key]
 
     # -- evaluation ---------------------------------------------------------------------------
+    def _state(self, q, v):
+        """q and v as float arrays of the model's n coordinates: the kernels do not check bounds,
+        so a vector of another model (44 coordinates for the square bogie, 48 for the
+        three-piece one) would be read past its end."""
+        q, v = np.asarray(q, float), np.asarray(v, float)
+        if q.shape != (self.n,) or v.shape != (self.n,):
+            raise ValueError(f"q and v must have the model's {self.n} coordinates (bogie.model = "
+                             f"{self.params['bogie.model']:g}), not the shapes {q.shape} and {v.shape}")
+        return q, v
+
     def friction_deformation(self, q, track: TrackInput):
         """Δ = Bd q + Ed c of the friction elements (m or rad), in the order of friction_names:
         the slip at which they carry no force."""
@@ -321,10 +331,11 @@ class WagonModel:
     def forces(self, q, v, track: TrackInput, slip=None):
         """Generalised forces f(q, v) (N, N·m): M q̈ = f. slip: of the friction elements (default:
         relaxed at q, i.e. no friction force)."""
+        q, v = self._state(q, v)
         out = np.empty(self.n)
         c, ev, eh, dev, deh = track.kernel_args()
         slip = self.friction_deformation(q, track) if slip is None else np.asarray(slip, float)
-        kn.forces(np.asarray(q, float), np.asarray(v, float), c, ev, eh, dev, deh, slip, self.mats, out)
+        kn.forces(q, v, c, ev, eh, dev, deh, slip, self.mats, out)
         return out
 
     def accelerations(self, q, v, track: TrackInput, slip=None):
@@ -351,8 +362,7 @@ class WagonModel:
             acc = self.accelerations(q, v, track, slip)
         Q, Yl, Tx = np.empty(8), np.empty(8), np.empty(8)
         c, ev, eh, dev, deh = track.kernel_args()
-        kn.wheel_loads(np.asarray(q, float), np.asarray(v, float), acc, c, ev, eh, dev, deh,
-                       self.mats, Q, Yl, Tx)
+        kn.wheel_loads(*self._state(q, v), acc, c, ev, eh, dev, deh, self.mats, Q, Yl, Tx)
         return Q.reshape(4, 2), Yl.reshape(4, 2), Tx.reshape(4, 2)
 
     def equilibrium(self, track: TrackInput | None = None, q0=None, tol=1e-9, max_iter=100):
@@ -506,11 +516,11 @@ class WagonModel:
         friction elements stuck: with their pre-slip stiffness)."""
         Kt, Ct = np.empty((self.n, self.n)), np.empty((self.n, self.n))
         c, ev, eh, dev, deh = track.kernel_args()
-        kn.tangent_dense(np.asarray(q, float), np.asarray(v, float), c, ev, eh, dev, deh, self.mats, Kt, Ct)
+        kn.tangent_dense(*self._state(q, v), c, ev, eh, dev, deh, self.mats, Kt, Ct)
         return Kt, Ct
 
     def force_jacobian(self, q, v, track: TrackInput, wrt: str = "q", h: float | None = None, slip=None):
-        """∂f/∂q or ∂f/∂v (44×44) by central differences of the compiled force function, steps
+        """∂f/∂q or ∂f/∂v (n×n) by central differences of the compiled force function, steps
         h = 1e-7 m (rad) in q and 1e-6 m/s (rad/s) in v by default. slip: held fixed (the friction
         elements stick with their pre-slip stiffness); default None: relaxed at every q, so
         the friction carries no force (the sliding limit)."""
@@ -518,12 +528,12 @@ class WagonModel:
             raise ValueError(f"wrt must be 'q' or 'v', not {wrt!r}")
         if h is None:
             h = 1e-7 if wrt == "q" else 1e-6
-        q = np.asarray(q, float)
+        q, v = self._state(q, v)
         relaxed = slip is None
         slip = self.friction_deformation(q, track) if relaxed else np.asarray(slip, float)
         J = np.empty((self.n, self.n))
         c, ev, eh, dev, deh = track.kernel_args()
-        kn.force_jacobian_fd(q, np.asarray(v, float), c, ev, eh, dev, deh, slip, relaxed, self.mats,
+        kn.force_jacobian_fd(q, v, c, ev, eh, dev, deh, slip, relaxed, self.mats,
                              float(h), wrt == "v", J)
         return J
 
