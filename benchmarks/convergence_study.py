@@ -211,6 +211,16 @@ def study(fmu, workers):
     print()
 
 
+def _in_processes(fn, workers, *columns):
+    """([fn(*row) for the rows of `columns`], wall time in s), in `workers` spawned processes."""
+    import concurrent.futures
+    import multiprocessing
+    t0 = time.perf_counter()
+    with concurrent.futures.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        res = list(pool.map(fn, *columns))
+    return res, time.perf_counter() - t0
+
+
 def _verdict(case, speed, step, duration, kick):
     """kick_run of the default `flatwagon stability` case named `case` at `speed` (m/s) with
     `step` (s) over `duration` (s) after `kick` (m)."""
@@ -221,9 +231,7 @@ def _verdict(case, speed, step, duration, kick):
 
 def stability(path, workers):
     """The `stability` section for the `flatwagon stability` output `path` (stability.json)."""
-    import concurrent.futures
     import json
-    import multiprocessing
     data = json.loads(open(path).read())
     jobs = []
     for c in data["cases"]:
@@ -234,12 +242,8 @@ def stability(path, workers):
                 base = runs[round(v, 9)]
                 jobs += [(c["case"], v, base, STEPS[1], data["options"]["duration"]),
                          (c["case"], v, base, STEPS[0], 2 * data["options"]["duration"])]
-    ctx = multiprocessing.get_context("spawn")
-    t0 = time.perf_counter()
-    with concurrent.futures.ProcessPoolExecutor(workers, mp_context=ctx) as pool:
-        res = list(pool.map(_verdict, [j[0] for j in jobs], [j[1] for j in jobs], [j[3] for j in jobs],
-                            [j[4] for j in jobs], [data["options"]["kick"]] * len(jobs)))
-    wall = time.perf_counter() - t0
+    res, wall = _in_processes(_verdict, workers, [j[0] for j in jobs], [j[1] for j in jobs], [j[3] for j in jobs],
+                              [j[4] for j in jobs], [data["options"]["kick"]] * len(jobs))
     print(f"## Stability verdicts at the bracket ends of {path}: step and run length ({len(jobs)} runs, "
           f"{wall:.0f} s wall time, {workers} workers)\n")
     print("| case | speed (km/h) | 5e-4 s, 20 s | 1.25e-4 s, 20 s | 5e-4 s, 40 s |")
@@ -275,9 +279,7 @@ def stability_methods(path, workers, params_file=None):
     (stability.json; `--params FILE` the parameters it ran with): per case and method, the runs
     at the two ends of its bracket (none found: its top speed; the ramp: its whole ramp-down)
     repeated at half the step: the same verdicts?"""
-    import concurrent.futures
     import json
-    import multiprocessing
     from flatwagon import Parameters
     data = json.loads(open(path).read())
     opts = data["options"]
@@ -296,12 +298,9 @@ def stability_methods(path, workers, params_file=None):
                 at = {round(r["speed"], 9): r["verdict"] for r in mine}
                 before = [at[round(v, 9)] for v in speeds]
             jobs.append((c["case"], method, speeds, before))
-    ctx = multiprocessing.get_context("spawn")
-    t0 = time.perf_counter()
-    with concurrent.futures.ProcessPoolExecutor(workers, mp_context=ctx) as pool:
-        res = list(pool.map(_method_check, [j[0] for j in jobs], [j[1] for j in jobs], [j[2] for j in jobs],
-                            [opts] * len(jobs), [base] * len(jobs), [tuple(profiles)] * len(jobs)))
-    wall = time.perf_counter() - t0
+    res, wall = _in_processes(_method_check, workers, [j[0] for j in jobs], [j[1] for j in jobs],
+                              [j[2] for j in jobs], [opts] * len(jobs), [base] * len(jobs),
+                              [tuple(profiles)] * len(jobs))
     print(f"## Stability verdicts of {path} at half the step ({len(jobs)} checks, {wall:.0f} s wall time, "
           f"{workers} workers)\n")
     print("| case | method | speeds (km/h) | at the step | at half the step |")
